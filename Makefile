@@ -1,0 +1,33 @@
+# OmniWheels: set-up, tests and demo. Run from the repository root.
+VENV ?= .venv
+PYTHON ?= python3
+PY := $(VENV)/bin/python
+
+.PHONY: all venv test demo bench clean distclean
+
+all: test
+
+venv: $(VENV)/.installed
+
+# Rebuilt when requirements.txt is newer than the stamp.
+$(VENV)/.installed: requirements.txt
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	touch $@
+
+test: $(VENV)/.installed
+	$(PY) -m pytest -ra
+
+demo: $(VENV)/.installed
+	$(PY) -m harness demo --out build/demo
+
+bench: $(VENV)/.installed
+	$(PY) -m harness.bench
+
+clean:
+	rm -rf build .pytest_cache
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +
+
+distclean: clean
+	rm -rf $(VENV)

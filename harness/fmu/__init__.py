@@ -1,0 +1,41 @@
+"""The FMU route: Rumoca front end -> our causalisation -> CasADi FMI 3.0 ME FMU.
+
+``build_fmu(model)`` returns a cached FMU when neither the library sources,
+the options nor the tool versions changed; ``route.simulate`` in
+:mod:`harness.routes` runs it.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from harness import library, native
+from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
+
+__all__ = ["build_fmu", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE"]
+
+
+def build_fmu(
+    model: str,
+    *,
+    library_file: Path | None = None,
+    cache_dir: Path | None = None,
+    force: bool = False,
+) -> BuildInfo:
+    """Build (or fetch from the cache) the FMU of ``model``.
+
+    The experiment annotation becomes the FMU's default experiment.  Errors are
+    :class:`~harness.errors.HarnessError` subclasses naming the model.
+    """
+    t0 = time.perf_counter()
+    exp = native.experiment_of(model, library_file=library_file)
+    options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
+    root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
+    key = cache_key(model, library.source_hash(root), options)
+    out = (cache_dir or DEFAULT_CACHE) / f"{model}-{key}.fmu"
+    if out.exists() and not force:
+        resource = read_resource(out) or {}
+        return BuildInfo(out, True, time.perf_counter() - t0, len(resource.get("states", [])), -1, -1)
+    handle = native.load(model, library_file=library_file)
+    return export_model(model, handle.to_dict("dae"), out, options)

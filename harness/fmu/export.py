@@ -1,0 +1,245 @@
+"""Explicit model -> CasADi ``DaeBuilder`` -> FMI 3.0 Model Exchange FMU, cached.
+
+The FMU carries, besides CasADi's generated code:
+
+* one event indicator per zero-crossing function found by :mod:`harness.fmu.dae`
+  and one per ``when`` condition (CasADi's ``when``), so that fmpy/CVode stop
+  at every switch of a relation;
+* a resource ``resources/omniwheels.json`` with the messages of the model's
+  ``assert`` statements (their violation flags are the variables
+  ``__assert_<k>``), the names of the Newton residual monitors
+  (``__residual_<k>``) and a serialized CasADi function that computes the
+  start values of the states from the parameters, because CasADi's FMU
+  freezes parameter-dependent start values at their defaults.  The harness
+  uses all three; another importer still gets a correct FMU at the default
+  start values.
+
+FMUs are cached under ``build/fmu-cache`` by a hash of the library sources,
+the model name, the options and the versions of the tools.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import shutil
+import tempfile
+import time
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+import fmpy
+
+from harness.errors import CompileError, UnsupportedConstructError
+from harness.fmu.causalize import ExplicitModel, causalize
+from harness.fmu.dae import FlatModel, translate
+
+EXPORTER_VERSION = "1"
+RESOURCE = "resources/omniwheels.json"
+REPO_ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_CACHE = REPO_ROOT / "build" / "fmu-cache"
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    """What changes the generated FMU (and therefore its cache key)."""
+
+    start_time: float = 0.0
+    stop_time: float = 1.0
+    tolerance: float = 1e-6
+    interval: float | None = None
+
+
+@dataclass
+class BuildInfo:
+    fmu: Path
+    cached: bool
+    seconds: float
+    states: int
+    event_indicators: int
+    nonlinear_blocks: int
+
+
+def model_identifier(model: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_]", "_", model)
+
+
+def _versions() -> str:
+    import rumoca
+
+    return f"rumoca={getattr(rumoca, '__version__', '?')};casadi={ca.__version__};fmpy={fmpy.__version__}"
+
+
+def cache_key(model: str, source_hash: str, options: ExportOptions) -> str:
+    text = json.dumps([EXPORTER_VERSION, model, source_hash, options.__dict__, _versions()], sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder, dict[str, object]]:
+    """Register every variable and equation of ``em`` in a DaeBuilder."""
+    flat: FlatModel = em.flat
+    dae = ca.DaeBuilder(identifier)
+    dae.add("time", "independent", "continuous", flat.time, {})
+
+    def meta(s) -> dict[str, object]:
+        m: dict[str, object] = {}
+        if s.description:
+            m["description"] = s.description
+        if s.unit:
+            m["unit"] = s.unit
+        return m
+
+    for s in flat.of_role("parameter"):
+        dae.add(s.name, "parameter", "tunable", s.symbol, {"start": s.start, **meta(s)})
+    for s in flat.of_role("state"):
+        dae.add(s.name, "output" if s.is_output else "local", "continuous", s.symbol, {"start": s.start, **meta(s)})
+    for s in flat.of_role("algebraic", "alias", "dependent"):
+        dae.add(s.name, "output", "continuous", s.symbol, meta(s))
+
+    der_syms: list[ca.MX] = []
+    der_vals: list[ca.MX] = []
+
+    def resolve(expr: ca.MX) -> ca.MX:
+        if not der_syms:
+            return expr
+        return ca.substitute(expr, ca.vertcat(*der_syms), ca.vertcat(*der_vals))
+
+    for s in flat.of_role("dependent"):
+        dae.eq(s.symbol, s.start_expr)
+    for name, expr in em.assignments:
+        if name.startswith("der("):
+            state = flat.scalars[name[4:-1]]
+            dae.eq(dae.der(state.symbol), resolve(expr))
+            der_syms.append(flat.derivatives[state.name])
+            der_vals.append(dae.der(state.symbol))
+        else:
+            dae.eq(flat.scalars[name].symbol, resolve(expr))
+    for name, expr in em.aliases.items():
+        dae.eq(flat.scalars[name].symbol, resolve(expr))
+
+    for z in flat.zero_crossings:
+        dae.when(resolve(z.expression) < 0, [])
+    for r in flat.reinits:
+        dae.when(resolve(r.condition) < 0, [dae.reinit(r.state, resolve(r.value))])
+
+    messages = []
+    for k, a in enumerate(flat.assertions):
+        sym = dae.add(f"__assert_{k}", "output", "continuous", {"description": a.message[:200]})
+        dae.eq(sym, resolve(a.violated))
+        messages.append(a.message)
+    residual_names = []
+    for k, (names, res) in enumerate(em.nonlinear_residuals):
+        sym = dae.add(f"__residual_{k}", "output", "continuous", {"description": f"Newton residual of {names}"})
+        dae.eq(sym, resolve(res))
+        residual_names.append(names)
+
+    params = flat.of_role("parameter")
+    pvec = ca.vertcat(*[p.symbol for p in params]) if params else ca.MX.sym("p", 0)
+    x0 = [ca.MX(s.start) if s.start_expr is None else s.start_expr for s in em.states]
+    start_fn = ca.Function("start_values", [pvec], [ca.vertcat(*x0) if x0 else ca.MX(0, 1)])
+    resource = {
+        "model": flat.name,
+        "asserts": messages,
+        "residuals": residual_names,
+        "parameters": [p.name for p in params],
+        "parameter_defaults": {p.name: p.start for p in params},
+        "states": [s.name for s in em.states],
+        "start_values": start_fn.serialize(),
+    }
+    return dae, resource
+
+
+def _patch_model_description(xml: str, em: ExplicitModel, options: ExportOptions) -> str:
+    """Make CasADi's description pass fmpy validation and carry the experiment."""
+    xml = xml.replace('variableNamingConvention="structured"', 'variableNamingConvention="flat"')
+    starts = {s.name: s.start for s in em.states}
+
+    def fix(match: re.Match[str]) -> str:
+        tag = match.group(0)
+        name = re.search(r'name="([^"]*)"', tag)
+        if not name or name.group(1) not in starts:
+            return tag
+        tag = re.sub(r'\s(initial|start)="[^"]*"', "", tag)
+        return tag.replace("<Float64", f'<Float64 initial="exact" start="{starts[name.group(1)]!r}"', 1)
+
+    xml = re.sub(r"<Float64 [^>]*?/?>", fix, xml)
+    # States are exact now, so they are no initial unknowns any more.
+    state_vrs = set()
+    for s in em.states:
+        m = re.search(rf'name="{re.escape(s.name)}" valueReference="(\d+)"', xml) or re.search(
+            rf'valueReference="(\d+)"[^>]*name="{re.escape(s.name)}"', xml)
+        if m:
+            state_vrs.add(m.group(1))
+    xml = re.sub(r'\s*<InitialUnknown [^>]*valueReference="(\d+)"/>',
+                 lambda m: "" if m.group(1) in state_vrs else m.group(0), xml)
+    step = options.interval or (options.stop_time - options.start_time) / 500
+    experiment = (f'<DefaultExperiment startTime="{options.start_time!r}" stopTime="{options.stop_time!r}" '
+                  f'tolerance="{options.tolerance!r}" stepSize="{step!r}"/>\n    ')
+    units = sorted(set(re.findall(r'\sunit="([^"]+)"', xml)))
+    if units:
+        # FMI 3 requires every unit a variable names to be defined.
+        unit_xml = "<UnitDefinitions>" + "".join(f'<Unit name="{u}"/>' for u in units) + "</UnitDefinitions>\n    "
+        experiment = unit_xml + experiment
+    xml = xml.replace("<ModelVariables>", experiment + "<ModelVariables>", 1)
+    return xml
+
+
+def _rewrite_zip(path: Path, replacements: dict[str, bytes]) -> None:
+    tmp = path.with_suffix(".tmp")
+    with zipfile.ZipFile(path) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            if item.filename in replacements:
+                continue
+            dst.writestr(item, src.read(item.filename))
+        for name, data in replacements.items():
+            dst.writestr(name, data)
+    tmp.replace(path)
+
+
+def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) -> BuildInfo:
+    """Translate, causalize, generate, compile and pack one model into ``out``."""
+    t0 = time.perf_counter()
+    flat = translate(dae_json, model)
+    em = causalize(flat)
+    identifier = model_identifier(model)
+    dae, resource = build_dae_builder(em, identifier)
+    include = os.path.join(os.path.dirname(fmpy.__file__), "c-code")
+    workdir = Path(tempfile.mkdtemp(prefix="omniwheels-build-"))
+    cwd = os.getcwd()
+    try:
+        os.chdir(workdir)
+        try:
+            files = dae.export_fmu({"no_warning": True})
+        except RuntimeError as error:
+            raise UnsupportedConstructError(model, f"CasADi could not export the equations: {error}") from None
+        compile_opts: dict[str, object] = {"include_dirs": [include]}
+        try:
+            files = dae.compile_fmu(files, compile_opts)
+        except RuntimeError as error:
+            raise CompileError(model, str(error), compiler="gcc (CasADi FMU sources)") from None
+        packed = Path(dae.pack_fmu(files, {}))
+        md = zipfile.ZipFile(packed).read("modelDescription.xml").decode()
+        _rewrite_zip(packed, {
+            "modelDescription.xml": _patch_model_description(md, em, options).encode(),
+            RESOURCE: json.dumps(resource).encode(),
+        })
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(packed), out)
+    finally:
+        os.chdir(cwd)
+        shutil.rmtree(workdir, ignore_errors=True)
+    nonlinear = sum(1 for b in em.blocks if not b.linear)
+    return BuildInfo(out, False, time.perf_counter() - t0, len(em.states),
+                     len(flat.zero_crossings) + len(flat.reinits), nonlinear)
+
+
+def read_resource(fmu: Path) -> dict | None:
+    """The harness's side information stored in an FMU built here (None for foreign FMUs)."""
+    with zipfile.ZipFile(fmu) as z:
+        if RESOURCE not in z.namelist():
+            return None
+        return json.loads(z.read(RESOURCE))

@@ -1,0 +1,174 @@
+"""The Rumoca native route: compile a model with Rumoca and run Rumoca's own simulator.
+
+:func:`load` is the one place that calls ``rumoca.Session().load``; it checks
+the model name against the library scan first (so a typo gives
+:class:`~harness.errors.UnknownModelError` with suggestions rather than
+Rumoca's "resolve/parse failed") and turns Rumoca's compile errors into
+:class:`~harness.errors.CompileError` carrying Rumoca's diagnostics.
+:func:`simulate` takes its time span and tolerance from the model's
+``experiment`` annotation (Rumoca does not read it) and returns a
+:class:`~harness.result.Result` with route ``"native"``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Mapping
+from pathlib import Path
+
+import rumoca
+
+from harness import library
+from harness.errors import CompileError, SimulationError, UnknownModelError
+from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, scan_source
+from harness.result import Result
+
+__all__ = ["ROUTE", "experiment_of", "load", "parameter_values", "simulate"]
+
+ROUTE = "native"
+
+_models: dict[tuple[str, str, str], rumoca.Model] = {}
+
+
+def _source_key(library_file: Path) -> str:
+    """A hash of the sources a Session loading *library_file* would see."""
+    return library.source_hash(library_file.parent)
+
+
+def _find(model: str, library_file: Path | None) -> ModelicaClass | None:
+    """The scanned class of *model*; raises UnknownModelError when it surely is absent.
+
+    For a file outside the library the scan is best effort: when the file
+    cannot be scanned, None is returned and Rumoca reports the problem.
+    """
+    if library_file is None:
+        return library.get_class(model)
+    library_file = Path(library_file)
+    try:
+        if library_file.name == "package.mo":
+            classes = library.find_classes(library_file.parent)
+        else:
+            classes = scan_source(library_file.read_text(encoding="utf-8"), library_file)
+    except (LibraryScanError, ValueError, OSError):
+        return None
+    by_name = {c.name: c for c in classes}
+    if model in by_name:
+        return by_name[model]
+    suggestions = difflib.get_close_matches(model, list(by_name), n=3, cutoff=0.6)
+    raise UnknownModelError(model, suggestions, where=str(library_file))
+
+
+def _diagnostics(exc: Exception, library_file: Path, model: str) -> str:
+    """Rumoca's message, plus its located diagnostics (file:line) when it has them."""
+    text = str(exc)
+    try:
+        diags = rumoca.validate(str(library_file), model=model)
+    except Exception:  # noqa: BLE001 - best effort only; the message above is the essential part
+        diags = []
+    located = [str(d).strip() for d in diags if getattr(d, "level", "") == "error"][:5]
+    if located:
+        text += "\n\nLocated diagnostics:\n" + "\n\n".join(located)
+    return text
+
+
+def load(model: str, *, library_file: Path | None = None) -> rumoca.Model:
+    """Compile *model* with Rumoca and return the ``rumoca.Model`` handle.
+
+    *library_file* defaults to the OmniWheels ``package.mo``; compiled models
+    are cached until a source file changes. Raises UnknownModelError or
+    CompileError.
+    """
+    _find(model, library_file)
+    path = Path(library_file or library.LIBRARY_FILE).resolve()
+    key = (str(path), model, _source_key(path))
+    cached = _models.get(key)
+    if cached is not None:
+        return cached
+    try:
+        handle = rumoca.Session().load(str(path), model=model)
+    except rumoca.RumocaError as exc:
+        raise CompileError(model, _diagnostics(exc, path, model), compiler="rumoca") from exc
+    _models[key] = handle
+    return handle
+
+
+def experiment_of(model: str, *, library_file: Path | None = None) -> Experiment:
+    """The experiment annotation of *model*, or the Modelica defaults when it has none."""
+    cls = _find(model, library_file)
+    return (cls.experiment if cls is not None else None) or Experiment()
+
+
+def parameter_values(model: str, *, library_file: Path | None = None) -> dict[str, float]:
+    """The default values of the model's parameters as Rumoca evaluated them."""
+    handle = load(model, library_file=library_file)
+    return {p.name: float(p.value) for p in handle.parameters if p.value is not None}
+
+
+def _with_params(handle: rumoca.Model, model: str, params: Mapping[str, float]) -> rumoca.Model:
+    """Apply parameter overrides, recompiling when a structural parameter changes."""
+    values = {k: float(v) for k, v in params.items()}
+    known = set(handle.parameters.names)
+    unknown = sorted(set(values) - known)
+    if unknown:
+        hints = [m for u in unknown for m in difflib.get_close_matches(u, sorted(known), n=2)]
+        hint = f" (close matches: {', '.join(hints)})" if hints else ""
+        raise SimulationError(model, ROUTE, f"unknown parameter(s) {', '.join(unknown)}{hint}")
+    try:
+        return handle.with_params(**values)
+    except rumoca.StructuralParamError:
+        # Rumoca's recompile type-checks the value: 3.0 is rejected for an
+        # Integer parameter, while 3 is accepted for a Real one.
+        exact = {k: int(v) if float(v).is_integer() else v for k, v in values.items()}
+        try:
+            return handle.with_params(recompile=True, **exact)
+        except rumoca.RumocaError as exc:
+            raise CompileError(model, str(exc), compiler="rumoca") from exc
+
+
+def simulate(
+    model: str,
+    *,
+    stop_time: float | None = None,
+    start_time: float | None = None,
+    interval: float | None = None,
+    tolerance: float | None = None,
+    params: dict[str, float] | None = None,
+    library_file: Path | None = None,
+) -> Result:
+    """Simulate *model* with Rumoca's simulator and return its Result (route "native").
+
+    ``None`` arguments are taken from the model's experiment annotation (see
+    :class:`~harness.mo_scan.Experiment` for the defaults); when the stop or
+    start time is overridden and the annotation has no Interval, the output
+    interval is (stop - start)/500. The absolute tolerance equals the
+    relative one. Raises UnknownModelError, CompileError or SimulationError.
+    """
+    exp = experiment_of(model, library_file=library_file)
+    t0 = exp.start_time if start_time is None else float(start_time)
+    t1 = exp.stop_time if stop_time is None else float(stop_time)
+    if not t1 > t0:
+        raise SimulationError(model, ROUTE, f"stop time {t1:g} is not after start time {t0:g}")
+    dt = interval if interval is not None else (exp.interval if exp.interval is not None else (t1 - t0) / 500)
+    rtol = exp.rtol if tolerance is None else float(tolerance)
+    if not (dt > 0 and rtol > 0):
+        raise SimulationError(model, ROUTE, f"interval ({dt:g}) and tolerance ({rtol:g}) must be positive")
+    handle = load(model, library_file=library_file)
+    if params:
+        handle = _with_params(handle, model, params)
+    config = rumoca.SimConfig(rtol=rtol, atol=rtol)
+    try:
+        r = handle.simulate(t=(t0, t1), dt=dt, config=config)
+    except rumoca.RumocaError as exc:
+        raise SimulationError(model, ROUTE, str(exc)) from exc
+    except (ValueError, RuntimeError) as exc:
+        raise SimulationError(model, ROUTE, f"{type(exc).__name__}: {exc}") from exc
+    time = r.time
+    if len(time) == 0 or not math.isclose(float(time[-1]), t1, rel_tol=1e-9, abs_tol=1e-9 * max(1.0, abs(t1))):
+        end = f"{float(time[-1]):g}" if len(time) else "the start"
+        detail = f"stopped at t={end} instead of {t1:g}"
+        if r.termination:
+            detail += f" ({r.termination})"
+        raise SimulationError(model, ROUTE, detail)
+    return Result(time, {name: r[name] for name in r.names}, model=model, route=ROUTE)
+

@@ -1,0 +1,310 @@
+"""Simulate Model Exchange FMUs with a solver the harness controls.
+
+fmpy's ``simulate_fmu`` caps CVode's step at ``(stop - start)/50`` and offers no
+way to change it; on the individual-roller wheel that cap was measured to skip
+contact events that last a few milliseconds.  This module runs its own event
+loop over fmpy's low-level FMI 2.0/3.0 API and fmpy's CVode binding, so that
+the relative tolerance and the maximum step are set by the caller (from the
+experiment annotation or the command line), state events are located through
+the FMU's event indicators, and every event is recorded in the result.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from math import isclose
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.model_description import ModelDescription
+from fmpy.simulation import apply_start_values, instantiate_fmu
+from fmpy.validation import validate_fmu
+
+from harness.errors import SimulationError, ValidationError
+from harness.fmu.export import read_resource
+from harness.result import Result
+
+# A nonlinear block whose residual stays above this after its Newton iterations is an error.
+NEWTON_RESIDUAL_LIMIT = 1e-6
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """How an FMU is integrated.
+
+    ``max_step`` bounds CVode's internal step; ``None`` takes the output
+    interval, which is what the experiment annotation promises a reader: no
+    feature shorter than an output interval goes unseen by the error control.
+    """
+
+    start_time: float = 0.0
+    stop_time: float = 1.0
+    output_interval: float | None = None
+    tolerance: float = 1e-6
+    max_step: float | None = None
+    max_num_steps: int = 100_000
+
+    def interval(self) -> float:
+        return self.output_interval or (self.stop_time - self.start_time) / 500.0
+
+
+@dataclass
+class EventLog:
+    """Times of the state events the solver located, in order."""
+
+    times: list[float] = field(default_factory=list)
+
+
+def validate(fmu: Path) -> list[str]:
+    """Problems fmpy finds in the FMU's model description (empty when valid)."""
+    problems = list(validate_fmu(str(fmu)))
+    return problems
+
+
+def check_valid(fmu: Path) -> None:
+    problems = validate(fmu)
+    if problems:
+        raise ValidationError(str(fmu), problems)
+
+
+def _fmu_variables(md: ModelDescription) -> dict[str, object]:
+    return {v.name: v for v in md.modelVariables}
+
+
+def simulate_fmu(
+    fmu: Path,
+    options: SolverOptions,
+    *,
+    start_values: Mapping[str, float] | None = None,
+    outputs: list[str] | None = None,
+    model: str = "",
+    events: EventLog | None = None,
+) -> Result:
+    """Integrate a Model Exchange FMU and sample it on the output grid and at events.
+
+    ``outputs`` selects the recorded variables (default: every Float64/Real
+    variable that is not a parameter).  ``events`` receives the event times.
+    A failure raises :class:`SimulationError` naming the FMU, the time and the
+    solver's message.
+    """
+    from fmpy.sundials import CVodeSolver
+
+    md = read_model_description(str(fmu))
+    side = read_resource(fmu) or {}
+    if md.modelExchange is None:
+        raise SimulationError(model or md.modelName, "fmu", f"{fmu} offers no Model Exchange interface")
+    is_fmi3 = md.fmiVersion.startswith("3")
+    variables = _fmu_variables(md)
+    unknown = sorted(set(start_values or {}) - set(variables))
+    if unknown:
+        raise SimulationError(model or md.modelName, "fmu", f"no variables named {unknown} in {fmu.name}")
+    if outputs is None:
+        outputs = [
+            v.name
+            for v in md.modelVariables
+            if v.type in ("Real", "Float64")
+            and v.causality not in ("parameter", "calculatedParameter", "independent")
+            and not v.name.startswith("__")
+        ]
+    missing = sorted(set(outputs) - set(variables))
+    if missing:
+        raise SimulationError(model or md.modelName, "fmu", f"no variables named {missing} in {fmu.name}")
+    vrs = [variables[n].valueReference for n in outputs]  # type: ignore[attr-defined]
+    # Assertion flags and Newton residual monitors are read with every sample.
+    monitors = [(variables[f"__assert_{k}"].valueReference, msg)  # type: ignore[attr-defined]
+                for k, msg in enumerate(side.get("asserts", []))]
+    residuals = [(variables[f"__residual_{k}"].valueReference, names)  # type: ignore[attr-defined]
+                 for k, names in enumerate(side.get("residuals", []))]
+    start_values = _with_state_starts(side, dict(start_values or {}))
+
+    unzipdir = tempfile.mkdtemp(prefix="omniwheels-fmu-")
+    try:
+        extract(str(fmu), unzipdir)
+        instance = instantiate_fmu(unzipdir, md, fmi_type="ModelExchange")
+        try:
+            return _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
+                        monitors, residuals)
+        finally:
+            try:
+                instance.terminate()
+            except Exception:  # noqa: BLE001 - a failed run may leave the instance unterminable
+                pass
+            instance.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def _event_iteration(instance, is_fmi3: bool) -> tuple[bool, float | None]:
+    """Run the discrete-state update to a fixed point; return (terminate, next time event)."""
+    needed = True
+    terminate = False
+    next_time: float | None = None
+    while needed and not terminate:
+        if is_fmi3:
+            needed, terminate, _, _, defined, t_next = instance.updateDiscreteStates()
+        else:
+            needed, terminate, _, _, defined, t_next = instance.newDiscreteStates()
+        next_time = t_next if defined else None
+    return terminate, next_time
+
+
+def _with_state_starts(side: dict, start_values: dict[str, float]) -> dict[str, float]:
+    """Add the state start values implied by changed parameters.
+
+    CasADi's FMU keeps the start values it was generated with; the exporter
+    stores the start values as a function of the parameters, evaluated here.
+    A start value given explicitly wins.
+    """
+    params = side.get("parameters", [])
+    if not side.get("start_values") or not any(p in start_values for p in params):
+        return start_values
+    import casadi as ca
+
+    fn = ca.Function.deserialize(side["start_values"])
+    md_defaults = side.get("parameter_defaults", {})
+    p = [float(start_values.get(n, md_defaults.get(n, 0.0))) for n in params]
+    x0 = np.asarray(fn(p)).ravel()
+    merged = {name: float(v) for name, v in zip(side.get("states", []), x0)}
+    merged.update(start_values)
+    return merged
+
+
+def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
+         monitors, residuals) -> Result:
+    name = model or md.modelName
+    t0, t1 = options.start_time, options.stop_time
+    interval = options.interval()
+    max_step = options.max_step if options.max_step is not None else interval
+    if is_fmi3:
+        apply_start_values(instance, md, start_values)
+        instance.enterInitializationMode(tolerance=options.tolerance, startTime=t0, stopTime=t1)
+    else:
+        instance.setupExperiment(tolerance=options.tolerance, startTime=t0, stopTime=t1)
+        apply_start_values(instance, md, start_values)
+        instance.enterInitializationMode()
+    instance.exitInitializationMode()
+    terminate, next_time_event = _event_iteration(instance, is_fmi3)
+    if terminate:
+        raise SimulationError(name, "fmu", f"the model asked to terminate during initialisation at t = {t0}")
+    instance.enterContinuousTimeMode()
+
+    nx = md.numberOfContinuousStates
+    nz = md.numberOfEventIndicators
+
+    class _NoInput:
+        def apply(self, *args, **kwargs):  # the harness drives no FMU inputs
+            return None
+
+    solver = CVodeSolver(
+        nx=nx,
+        nz=nz,
+        get_x=instance.getContinuousStates,
+        set_x=instance.setContinuousStates,
+        get_dx=instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives,
+        get_z=instance.getEventIndicators,
+        get_nominals=instance.getNominalsOfContinuousStates,
+        set_time=instance.setTime,
+        input=_NoInput(),
+        startTime=t0,
+        maxStep=max_step,
+        relativeTolerance=options.tolerance,
+        maxNumSteps=options.max_num_steps,
+    )
+
+    times: list[float] = []
+    rows: list[list[float]] = []
+
+    get = instance.getFloat64 if is_fmi3 else instance.getReal
+    worst_residual = [0.0, ""]
+
+    def sample(t: float) -> None:
+        times.append(t)
+        rows.append(list(get(vrs)))
+        if monitors:
+            for (vr, message), flag in zip(monitors, get([m[0] for m in monitors])):
+                if flag > 0.5:
+                    raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: {message}")
+        if residuals:
+            for (vr, names), value in zip(residuals, get([r[0] for r in residuals])):
+                if abs(value) > worst_residual[0]:
+                    worst_residual[:] = [abs(value), names]
+
+    t = t0
+    n_out = 0
+    sample(t)
+    while not (t > t1 or isclose(t, t1, rel_tol=0, abs_tol=1e-12 * max(1.0, abs(t1)))):
+        next_grid = t0 + (n_out + 1) * interval
+        target = min(next_grid, t1)
+        if next_time_event is not None and next_time_event < target:
+            target = next_time_event
+        try:
+            state_event, _, t = solver.step(t, target)
+        except RuntimeError as error:
+            raise SimulationError(name, "fmu", f"CVode failed at t = {t:.9g}: {error}") from None
+        instance.setTime(t)
+        step_event = False
+        if md.modelExchange.needsCompletedIntegratorStep:
+            step_event, terminate = instance.completedIntegratorStep()
+            if terminate:
+                raise SimulationError(name, "fmu", f"the model asked to terminate at t = {t:.9g}")
+        time_event = next_time_event is not None and isclose(t, next_time_event, rel_tol=0, abs_tol=1e-12)
+        on_grid = isclose(t, next_grid, rel_tol=0, abs_tol=1e-9 * interval)
+        if on_grid:
+            n_out += 1
+        if state_event or time_event or step_event:
+            sample(t)  # left limit
+            if events is not None and (state_event or time_event):
+                events.times.append(t)
+            instance.enterEventMode()
+            terminate, next_time_event = _event_iteration(instance, is_fmi3)
+            if terminate:
+                raise SimulationError(name, "fmu", f"the model asked to terminate at t = {t:.9g}")
+            instance.enterContinuousTimeMode()
+            solver.reset(t)
+            sample(t)  # right limit
+        elif on_grid or isclose(t, t1):
+            sample(t)
+
+    if worst_residual[0] > NEWTON_RESIDUAL_LIMIT:
+        raise SimulationError(name, "fmu", f"the Newton iteration for {worst_residual[1]} did not converge "
+                              f"(residual {worst_residual[0]:.3g})")
+    data = np.asarray(rows, dtype=float)
+    return Result(
+        time=np.asarray(times, dtype=float),
+        signals={n: data[:, i] for i, n in enumerate(outputs)},
+        model=name,
+        route="fmu",
+    )
+
+
+def simulate_model(
+    model: str,
+    *,
+    stop_time: float | None = None,
+    start_time: float | None = None,
+    interval: float | None = None,
+    tolerance: float | None = None,
+    max_step: float | None = None,
+    params: Mapping[str, float] | None = None,
+    library_file: Path | None = None,
+    events: EventLog | None = None,
+    outputs: list[str] | None = None,
+) -> Result:
+    """Build (or reuse) the FMU of ``model`` and simulate it; defaults from its experiment annotation."""
+    from harness import native
+    from harness.fmu import build_fmu
+
+    exp = native.experiment_of(model, library_file=library_file)
+    t0 = exp.start_time if start_time is None else float(start_time)
+    t1 = exp.stop_time if stop_time is None else float(stop_time)
+    if not t1 > t0:
+        raise SimulationError(model, "fmu", f"stop time {t1:g} is not after start time {t0:g}")
+    dt = interval if interval is not None else (exp.interval if exp.interval is not None else (t1 - t0) / 500)
+    rtol = exp.rtol if tolerance is None else float(tolerance)
+    info = build_fmu(model, library_file=library_file)
+    options = SolverOptions(t0, t1, dt, rtol, max_step)
+    return simulate_fmu(info.fmu, options, start_values=params, model=model, events=events, outputs=outputs)
