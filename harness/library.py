@@ -43,7 +43,8 @@ REPO_ROOT: Path = Path(__file__).resolve().parent.parent
 LIBRARY_ROOT: Path = REPO_ROOT / "OmniWheels"
 LIBRARY_FILE: Path = LIBRARY_ROOT / "package.mo"
 
-_cache: dict[tuple[Path, tuple[tuple[str, int, int], ...]], list[ModelicaClass]] = {}
+# root -> (signature of its .mo files, scanned classes)
+_cache: dict[Path, tuple[tuple[tuple[str, int, int], ...], list[ModelicaClass]]] = {}
 
 
 def source_files(root: Path | None = None) -> list[Path]:
@@ -60,10 +61,10 @@ def find_classes(root: Path | None = None) -> list[ModelicaClass]:
     """
     root = Path(root or LIBRARY_ROOT).resolve()
     mo_files = [p for p in source_files(root) if p.suffix == ".mo"]
-    key = (root, tuple((p.as_posix(), p.stat().st_mtime_ns, p.stat().st_size) for p in mo_files))
-    cached = _cache.get(key)
-    if cached is not None:
-        return list(cached)
+    signature = tuple((p.as_posix(), p.stat().st_mtime_ns, p.stat().st_size) for p in mo_files)
+    cached = _cache.get(root)
+    if cached is not None and cached[0] == signature:
+        return list(cached[1])
     classes: dict[str, ModelicaClass] = {}
     for path in mo_files:
         for cls in scan_source(path.read_text(encoding="utf-8"), path):
@@ -71,8 +72,7 @@ def find_classes(root: Path | None = None) -> list[ModelicaClass]:
                 raise LibraryScanError(path, f"class {cls.name} is also defined in {classes[cls.name].path}")
             classes[cls.name] = cls
     result = sorted(classes.values(), key=lambda c: c.name)
-    _cache.clear()
-    _cache[key] = result
+    _cache[root] = (signature, result)
     return list(result)
 
 

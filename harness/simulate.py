@@ -115,8 +115,10 @@ def simulate_fmu(
         raise SimulationError(model or md.modelName, "fmu", f"no variables named {missing} in {fmu.name}")
     vrs = [variables[n].valueReference for n in outputs]  # type: ignore[attr-defined]
     # Assertion flags and Newton residual monitors are read with every sample.
-    monitors = [(variables[f"__assert_{k}"].valueReference, msg)  # type: ignore[attr-defined]
-                for k, msg in enumerate(side.get("asserts", []))]
+    monitors = [(variables[f"__assert_{k}"].valueReference,  # type: ignore[attr-defined]
+                 a["message"], [variables[f"__assert_{k}_{j}"].valueReference  # type: ignore[attr-defined]
+                                for j in range(a["arguments"])])
+                for k, a in enumerate(side.get("asserts", []))]
     residuals = [(variables[f"__residual_{k}"].valueReference, names)  # type: ignore[attr-defined]
                  for k, names in enumerate(side.get("residuals", []))]
     start_values = _with_state_starts(side, dict(start_values or {}))
@@ -225,9 +227,10 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         times.append(t)
         rows.append(list(get(vrs)))
         if monitors:
-            for (vr, message), flag in zip(monitors, get([m[0] for m in monitors])):
+            for (vr, message, arg_vrs), flag in zip(monitors, get([m[0] for m in monitors])):
                 if flag > 0.5:
-                    raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: {message}")
+                    values = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
+                    raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: {message.format(*values)}")
         if residuals:
             for (vr, names), value in zip(residuals, get([r[0] for r in residuals])):
                 if abs(value) > worst_residual[0]:

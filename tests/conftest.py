@@ -5,6 +5,7 @@ Fixtures are grouped in blocks by author; keep each block self-contained.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -13,7 +14,7 @@ import pytest
 
 
 @pytest.fixture
-def write_mo(tmp_path: Path):
+def write_mo(tmp_path: Path) -> Callable[[str, str], Path]:
     """Write a one-package Modelica file ``<tmp>/<Pkg>/package.mo`` and return its path.
 
     Each package gets its own directory because a Rumoca Session scans the

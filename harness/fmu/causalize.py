@@ -75,6 +75,7 @@ def _substitute_all(flat: FlatModel, syms: list[ca.MX], vals: list[ca.MX]) -> No
         z.expression = ca.substitute(z.expression, sv, vv)
     for a in flat.assertions:
         a.violated = ca.substitute(a.violated, sv, vv)
+        a.arguments = [ca.substitute(x, sv, vv) for x in a.arguments]
     for r in flat.reinits:
         r.condition = ca.substitute(r.condition, sv, vv)
         r.value = ca.substitute(r.value, sv, vv)
@@ -180,6 +181,7 @@ def eliminate_alias_states(flat: FlatModel) -> dict[str, ca.MX]:
                 z.expression = ca.substitute(z.expression, drop_sym, expr)
             for a in flat.assertions:
                 a.violated = ca.substitute(a.violated, drop_sym, expr)
+                a.arguments = [ca.substitute(x, drop_sym, expr) for x in a.arguments]
             for r in flat.reinits:
                 r.condition = ca.substitute(r.condition, drop_sym, expr)
                 r.value = ca.substitute(r.value, drop_sym, expr)

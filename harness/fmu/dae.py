@@ -24,7 +24,6 @@ a silently different model.
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -72,8 +71,11 @@ class Reinit:
 
 @dataclass
 class Assertion:
-    violated: ca.MX  # > 0.5 when the assertion fails
+    """``violated`` > 0.5 when the assertion fails; ``message`` has ``{k}`` for ``arguments[k]``."""
+
+    violated: ca.MX
     message: str
+    arguments: list[ca.MX] = field(default_factory=list)
 
 
 @dataclass
@@ -399,6 +401,14 @@ class _Translator:
             return arr
         if kind == "function_value":
             return env["__values__"][body["value"]]
+        if kind == "string_conversion":
+            value = self.eval(body["value"], env, True)
+            if _is_num(value):
+                return f"{float(value):g}"
+            # String(x) of a run-time value: a placeholder filled in when the assertion fails.
+            slots = env.setdefault("__string_args__", [])
+            slots.append(_mx(value))
+            return "{" + str(len(slots) - 1) + "}"
         raise self.unsupported(f"expression node kind '{kind}'")
 
     def coordinate(self, body: Any, env: dict[str, Any]) -> Value:
@@ -538,6 +548,10 @@ class _Translator:
         if name in ("vector", "scalar"):
             arr = np.asarray(args[0], dtype=object)
             return arr.reshape(-1).copy() if name == "vector" else arr.flat[0]
+        if name in ("string", "String"):
+            # Only assert messages use String(); a symbolic value is shown by name.
+            v = args[0]
+            return f"{float(v):g}" if _is_num(v) else f"<{v}>"
         if name == "homotopy":
             return args[0]
         if name == "der":
@@ -675,24 +689,26 @@ class _Translator:
             return _mx(_fold(lambda p, q: p - q, lhs, rhs))
         raise self.unsupported(f"when-condition with operator '{op}'")
 
-    def message(self, node: int) -> str:
-        try:
-            v = self.eval(node, {}, True)
-        except UnsupportedConstructError:
-            return "assertion failed"
-        return v if isinstance(v, str) else str(v)
+    def message(self, node: int) -> tuple[str, list[ca.MX]]:
+        env: dict[str, Any] = {}
+        v = self.eval(node, env, True)
+        text = v if isinstance(v, str) else str(v)
+        args = env.get("__string_args__", [])
+        if not args:
+            text = text.replace("{", "{{").replace("}", "}}")
+        return text, args
 
     def build_events(self) -> None:
         for action in self.s["event_actions"]:
             kind, body = next(iter(action["kind"].items()))
             if kind == "assert":
                 guard = self.condition(action["guard"])
-                msg = self.message(body["message"])
+                msg, args = self.message(body["message"])
                 if _is_num(guard):
                     if bool(guard):
-                        self.flat.assertions.append(Assertion(ca.MX(1.0), msg))
+                        self.flat.assertions.append(Assertion(ca.MX(1.0), msg, args))
                     continue
-                self.flat.assertions.append(Assertion(ca.if_else(guard, 1.0, 0.0), msg))
+                self.flat.assertions.append(Assertion(ca.if_else(guard, 1.0, 0.0), msg, args))
             elif kind == "reinitialize":
                 var = self.variables[body["state"]]
                 if self.shape(var):
@@ -715,4 +731,4 @@ def translate(dae: dict[str, Any], model: str) -> FlatModel:
     return tr.flat
 
 
-__all__ = ["FlatModel", "Scalar", "ZeroCrossing", "Reinit", "Assertion", "translate", "math"]
+__all__ = ["FlatModel", "Scalar", "ZeroCrossing", "Reinit", "Assertion", "translate"]

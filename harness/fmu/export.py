@@ -38,7 +38,6 @@ from harness.errors import CompileError, UnsupportedConstructError
 from harness.fmu.causalize import ExplicitModel, causalize
 from harness.fmu.dae import FlatModel, translate
 
-EXPORTER_VERSION = "1"
 RESOURCE = "resources/omniwheels.json"
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_CACHE = REPO_ROOT / "build" / "fmu-cache"
@@ -74,8 +73,16 @@ def _versions() -> str:
     return f"rumoca={getattr(rumoca, '__version__', '?')};casadi={ca.__version__};fmpy={fmpy.__version__}"
 
 
+def _exporter_hash() -> str:
+    """The exporter's own code is part of the cache key: a fix to it rebuilds every FMU."""
+    digest = hashlib.sha256()
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
 def cache_key(model: str, source_hash: str, options: ExportOptions) -> str:
-    text = json.dumps([EXPORTER_VERSION, model, source_hash, options.__dict__, _versions()], sort_keys=True)
+    text = json.dumps([_exporter_hash(), model, source_hash, options.__dict__, _versions()], sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
@@ -130,7 +137,9 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
     for k, a in enumerate(flat.assertions):
         sym = dae.add(f"__assert_{k}", "output", "continuous", {"description": a.message[:200]})
         dae.eq(sym, resolve(a.violated))
-        messages.append(a.message)
+        for j, arg in enumerate(a.arguments):
+            dae.eq(dae.add(f"__assert_{k}_{j}", "output", "continuous", {}), resolve(arg))
+        messages.append({"message": a.message, "arguments": len(a.arguments)})
     residual_names = []
     for k, (names, res) in enumerate(em.nonlinear_residuals):
         sym = dae.add(f"__residual_{k}", "output", "continuous", {"description": f"Newton residual of {names}"})

@@ -1,0 +1,146 @@
+"""Command line: ``python -m harness list|build|simulate|check|demo``.
+
+Every harness error is printed as one message naming the model and the
+problem (with the compiler's diagnostics where there are some) and gives exit
+code 1; a usage error gives 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from harness.errors import HarnessError
+
+
+def _params(pairs: list[str]) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        if not sep or not name:
+            raise SystemExit(f"harness: --param expects name=value, got {pair!r}")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise SystemExit(f"harness: --param {name}: {value!r} is not a number") from None
+    return out
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    from harness import library
+
+    classes = library.simulatable_models() if not args.all else library.find_classes()
+    for c in classes:
+        exp = c.experiment
+        extra = f"  StopTime={exp.stop_time:g}" if exp is not None else ""
+        print(f"{c.name}  [{c.kind}]{extra}  {c.description}")
+    return 0
+
+
+def cmd_build(args: argparse.Namespace) -> int:
+    from harness.fmu import build_fmu
+    from harness.simulate import check_valid
+
+    info = build_fmu(args.model, force=args.force, library_file=args.library)
+    check_valid(info.fmu)
+    state = "cached" if info.cached else f"built in {info.seconds:.2f} s"
+    print(f"{args.model}: {info.fmu} ({state})")
+    return 0
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    from harness import native
+    from harness.simulate import simulate_model
+
+    params = _params(args.param)
+    t0 = time.perf_counter()
+    if args.route == "native":
+        result = native.simulate(args.model, stop_time=args.stop_time, tolerance=args.tolerance, params=params,
+                                 library_file=args.library)
+    else:
+        result = simulate_model(args.model, stop_time=args.stop_time, tolerance=args.tolerance,
+                                max_step=args.max_step, params=params, library_file=args.library)
+    seconds = time.perf_counter() - t0
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{args.model}.{args.route}.csv"
+    result.to_csv(path)
+    span = result.time[-1] - result.time[0]
+    print(f"{args.model} ({args.route}): {len(result.time)} points, {span:g} s of model time in {seconds:.2f} s "
+          f"(real-time factor {span / seconds:.1f}) -> {path}")
+    return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from harness import library
+    from harness.fmu import build_fmu
+    from harness.simulate import simulate_fmu, SolverOptions, check_valid
+
+    models = args.models or [c.name for c in library.simulatable_models()]
+    failures = 0
+    for k, model in enumerate(models, 1):
+        prefix = f"[{k}/{len(models)}] {model}"
+        print(f"{prefix} ...", end=" ", flush=True)
+        try:
+            info = build_fmu(model)
+            check_valid(info.fmu)
+            exp = library.get_class(model).experiment
+            if exp is not None:
+                simulate_fmu(info.fmu, SolverOptions(exp.start_time, exp.stop_time, exp.interval, exp.rtol),
+                             model=model)
+            print("ok" + (" (cached)" if info.cached else f" ({info.seconds:.1f} s)"))
+        except HarnessError as error:
+            failures += 1
+            print("FAILED")
+            print(f"  {error}".replace("\n", "\n  "), file=sys.stderr)
+    print(f"{len(models) - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from harness.report import run_demo
+
+    ok = run_demo(Path(args.out), args.models or None)
+    return 0 if ok is not False else 1
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m harness", description="Build, simulate and check OmniWheels models.")
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("list", help="list the simulatable models (those with an experiment annotation)")
+    s.add_argument("--all", action="store_true", help="list every class of the library")
+    s.set_defaults(run=cmd_list)
+    s = sub.add_parser("build", help="build the FMU of a model (cached)")
+    s.add_argument("model")
+    s.add_argument("--force", action="store_true", help="rebuild even if cached")
+    s.add_argument("--library", type=Path, default=None, help="load the model from this .mo file instead")
+    s.set_defaults(run=cmd_build)
+    s = sub.add_parser("simulate", help="simulate a model and write its result as CSV")
+    s.add_argument("model")
+    s.add_argument("--route", choices=["fmu", "native"], default="fmu")
+    s.add_argument("--stop-time", type=float, default=None)
+    s.add_argument("--tolerance", type=float, default=None)
+    s.add_argument("--max-step", type=float, default=None, help="FMU route: bound on the solver step")
+    s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
+    s.add_argument("--out", default="build/results")
+    s.add_argument("--library", type=Path, default=None, help="load the model from this .mo file instead")
+    s.set_defaults(run=cmd_simulate)
+    s = sub.add_parser("check", help="build, validate and simulate every model")
+    s.add_argument("models", nargs="*")
+    s.set_defaults(run=cmd_check)
+    s = sub.add_parser("demo", help="build the example FMUs, simulate, write plots and a report")
+    s.add_argument("models", nargs="*")
+    s.add_argument("--out", default="build/demo")
+    s.set_defaults(run=cmd_demo)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return int(args.run(args))
+    except HarnessError as error:
+        print(f"harness: {error}", file=sys.stderr)
+        return 1
