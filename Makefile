@@ -12,7 +12,6 @@ venv: $(VENV)/.installed
 # Rebuilt when requirements.txt is newer than the stamp.
 $(VENV)/.installed: requirements.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -r requirements.txt
 	touch $@
 

@@ -41,7 +41,10 @@ __all__ = [
     "nonlinear_loop_time_at_force",
     "planar_spring_damper",
     "short_contact",
+    "short_contact_contacts",
     "short_contact_interval",
+    "CONTACTS",
+    "SIGNALS_TO_COMPARE",
 ]
 
 ROUTE = "oracle"
@@ -353,6 +356,15 @@ def short_contact(
     return {"x": x, "v": v, "pen": pen, "F": F}
 
 
+def short_contact_contacts(
+    stop_time: float, *, m: float = 1.0, c: float = 1e6, x_w: float = 5.0, w: float = 5e-3,
+    x0: float = 0.0, v0: float = 1.0
+) -> list[tuple[float, float]]:
+    """The contact interval as a list (empty when it starts at or after ``stop_time``)."""
+    start, end = short_contact_interval(m=m, c=c, x_w=x_w, w=w, x0=x0, v0=v0)
+    return [(start, end)] if start < stop_time else []
+
+
 # --- registry -----------------------------------------------------------------
 
 ORACLES: dict[str, Oracle] = {
@@ -363,6 +375,24 @@ ORACLES: dict[str, Oracle] = {
     "OmniWheels.Verification.ShortContact": short_contact,
 }
 """Model name -> oracle function ``(time, **params) -> {signal: values}``."""
+
+CONTACTS: dict[str, Callable[..., list[tuple[float, float]]]] = {
+    "OmniWheels.Verification.BouncingBall": bouncing_ball_contacts,
+    "OmniWheels.Verification.ShortContact": short_contact_contacts,
+}
+"""Model name -> ``(stop_time, **params) -> [(contact start, contact end), ...]``.
+
+The start and end of each contact are the state events the model must
+locate; models without events have no entry."""
+
+SIGNALS_TO_COMPARE: dict[str, tuple[str, ...]] = {
+    "OmniWheels.Verification.InertiaConstantTorque": ("inertia.phi", "inertia.w"),
+    "OmniWheels.Verification.PlanarSpringDamper": ("body.x", "body.y", "body.phi", "body.vx", "body.vy", "body.w"),
+    "OmniWheels.Verification.NonlinearAlgebraicLoop": ("v", "F", "v_lin", "s"),
+    "OmniWheels.Verification.BouncingBall": ("h", "v", "F"),
+    "OmniWheels.Verification.ShortContact": ("x", "v", "F"),
+}
+"""The signals each model's Documentation names under "Signals to compare"."""
 
 
 def evaluate(model: str, time: np.ndarray, **params: float) -> Result:

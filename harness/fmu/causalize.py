@@ -48,19 +48,6 @@ class ExplicitModel:
     nonlinear_residuals: list[tuple[str, ca.MX]] = field(default_factory=list)
 
 
-def _linear_coefficients(expr: ca.MX, syms: list[ca.MX]) -> tuple[list[float], float] | None:
-    """Constant coefficients and offset if ``expr`` is affine in ``syms`` and depends on nothing else."""
-    vec = ca.vertcat(*syms)
-    jac = ca.jacobian(expr, vec)
-    if ca.depends_on(jac, vec):
-        return None
-    rest = ca.substitute(expr, vec, ca.DM.zeros(vec.shape))
-    free = ca.symvar(ca.vertcat(jac.T, rest))
-    if free:
-        return None
-    return [float(v) for v in ca.evalf(jac).full().ravel()], float(ca.evalf(rest))
-
-
 def _parameter_names(flat: FlatModel) -> set[str]:
     return {s.name for s in flat.of_role("parameter")}
 
@@ -84,48 +71,90 @@ def _substitute_all(flat: FlatModel, syms: list[ca.MX], vals: list[ca.MX]) -> No
 def eliminate_alias_algebraics(flat: FlatModel) -> dict[str, ca.MX]:
     """Remove equations ``a = +-b + p`` that define an algebraic ``a`` by one other variable.
 
-    Connections produce many of them (``frame_a.x = body.frame.x``); leaving
-    them to the block sorting works too, but removing them first exposes the
-    state-state relations hidden behind chains of connector variables.
+    Connections produce many of them (``frame_a.x = body.frame.x``); removing
+    them first keeps the sorted system small and exposes the state-state
+    relations hidden behind chains of connector variables.  The alias sets are
+    kept in a signed union-find (``v = sign*root + offset``, the offset a
+    parameter expression), so no equation is rewritten until the end.  A
+    state, derivative or parameter is always the root of its set.
     """
     params = _parameter_names(flat)
-    algebraic = {s.name: s for s in flat.of_role("algebraic")}
-    aliases: dict[str, ca.MX] = {}
-    alias_syms: list[ca.MX] = []
-    alias_vals: list[ca.MX] = []
+    algebraic = {s.name for s in flat.of_role("algebraic")}
+    by_name: dict[str, ca.MX] = {}
+    parent: dict[str, tuple[str | None, float, ca.MX]] = {}
+
+    def find(name: str) -> tuple[str | None, float, ca.MX]:
+        if name not in parent:
+            return name, 1.0, ca.MX(0.0)
+        root, sign, offset = parent[name]
+        if root is None:
+            return None, 0.0, offset
+        r2, s2, o2 = find(root)
+        result = (r2, sign * s2, sign * o2 + offset)
+        parent[name] = result
+        return result
+
     keep_eqs: list[ca.MX] = []
     keep_origin: list[str] = []
     for eq, origin in zip(flat.equations, flat.equation_origin):
-        if alias_syms:
-            eq = ca.substitute(eq, ca.vertcat(*alias_syms), ca.vertcat(*alias_vals))
         free = [v for v in ca.symvar(eq) if str(v) not in params]
-        target = None
-        if 1 <= len(free) <= 2:
-            for cand in free:
-                if str(cand) not in algebraic:
-                    continue
-                others = [v for v in free if v is not cand and not ca.is_equal(v, cand)]
-                coeff = _linear_coefficients_with_parameters(eq, [cand] + others, params)
-                if coeff is not None and abs(abs(coeff[0][0]) - 1.0) < 1e-15:
-                    target = cand
-                    break
-        if target is None:
+        merged = False
+        if 1 <= len(free) <= 2 and any(str(v) in algebraic for v in free):
+            coeff = _linear_coefficients_with_parameters(eq, free, params)
+            if coeff is not None and all(abs(abs(c) - 1.0) < 1e-15 for c in coeff[0]):
+                merged = _merge(free, coeff[0], coeff[1], algebraic, by_name, parent, find)
+        if not merged:
             keep_eqs.append(eq)
             keep_origin.append(origin)
-            continue
-        jac = float(ca.evalf(ca.jacobian(eq, target)))
-        value = -(ca.substitute(eq, target, ca.MX(0.0))) / jac
-        # Earlier aliases may refer to the variable just eliminated.
-        alias_vals = [ca.substitute(v, target, value) for v in alias_vals]
-        alias_syms.append(target)
-        alias_vals.append(value)
-        algebraic[str(target)].role = "alias"
-        del algebraic[str(target)]
+    syms, vals = [], []
+    for name in parent:
+        root, sign, offset = find(name)
+        syms.append(by_name[name])
+        vals.append(offset if root is None else sign * by_name[root] + offset)
+        flat.scalars[name].role = "alias"
     flat.equations, flat.equation_origin = keep_eqs, keep_origin
-    _substitute_all(flat, alias_syms, alias_vals)
-    for sym, val in zip(alias_syms, alias_vals):
-        aliases[str(sym)] = val
-    return aliases
+    _substitute_all(flat, syms, vals)
+    return {str(s): v for s, v in zip(syms, vals)}
+
+
+def _merge(free, coeffs, offset, algebraic, by_name, parent, find) -> bool:
+    """Record ``sum(coeffs*free) + offset = 0`` in the union-find; False if it is no alias."""
+    for v in free:
+        by_name[str(v)] = v
+    a = str(free[0])
+    ca_ = coeffs[0]
+    if len(free) == 1:
+        if a not in algebraic:
+            return False
+        ra, sa, oa = find(a)
+        if ra is None or ra not in algebraic:
+            return False  # already fixed, or a state/derivative: a real equation
+        # a = -offset/ca_  ->  ra = (a - oa)/sa
+        parent[ra] = (None, 0.0, (-offset / ca_ - oa) / sa)
+        return True
+    b = str(free[1])
+    cb = coeffs[1]
+    ra, sa, oa = find(a)
+    rb, sb, ob = find(b)
+    if ra == rb or (ra is None and rb is None):
+        return False  # a relation inside one alias set: keep it as an equation
+    # a = k*b + q
+    k, q = -cb / ca_, -offset / ca_
+    if ra is not None and ra in algebraic:
+        # sa*ra + oa = k*(sb*rb + ob) + q
+        if rb is None:
+            parent[ra] = (None, 0.0, (k * ob + q - oa) / sa)
+        else:
+            parent[ra] = (rb, k * sb / sa, (k * ob + q - oa) / sa)
+        return True
+    if rb is not None and rb in algebraic:
+        # b = (a - q)/k ;  sb*rb + ob = (sa*ra + oa - q)/k
+        if ra is None:
+            parent[rb] = (None, 0.0, ((oa - q) / k - ob) / sb)
+        else:
+            parent[rb] = (ra, sa / (k * sb), ((oa - q) / k - ob) / sb)
+        return True
+    return False
 
 
 def _linear_coefficients_with_parameters(expr: ca.MX, syms: list[ca.MX], params: set[str]
@@ -142,56 +171,63 @@ def _linear_coefficients_with_parameters(expr: ca.MX, syms: list[ca.MX], params:
 
 
 def eliminate_alias_states(flat: FlatModel) -> dict[str, ca.MX]:
-    """Remove state-state equations; return {eliminated state: expression}."""
+    """Use linear state-state equations to eliminate states; return {eliminated state: expression}.
+
+    ``sum(c_i*x_i) + p = 0`` with constant ``c_i`` and a parameter expression
+    ``p`` (a connection of two states, or a relative coordinate such as a
+    spring's ``phi_rel = phi_b - phi_a`` that Rumoca also makes a state) is
+    solved for one of its states, preferring one without a fixed start value,
+    and differentiated for its derivative.  This is the index reduction of
+    linear constraints; a nonlinear constraint between states is refused.
+    """
     model = flat.name
-    aliases: dict[str, ca.MX] = {}
+    params = _parameter_names(flat)
     unknown_syms = [flat.derivatives[n] for n in flat.derivatives] + [
         s.symbol for s in flat.of_role("algebraic") if s.symbol is not None]
     unknown_vec = ca.vertcat(*unknown_syms) if unknown_syms else ca.MX()
-    changed = True
-    while changed:
-        changed = False
-        for k, eq in enumerate(flat.equations):
-            if unknown_syms and ca.depends_on(eq, unknown_vec):
-                continue
-            states = [flat.scalars[str(s)] for s in ca.symvar(eq) if str(s) in flat.scalars
-                      and flat.scalars[str(s)].role == "state"]
-            if len(states) != 2:
-                names = [str(s) for s in ca.symvar(eq)]
-                raise UnsupportedConstructError(
-                    model, f"{flat.equation_origin[k]} constrains states without any unknown "
-                    "(a DAE of index above one; write the model with independent states)", names)
-            coeff = _linear_coefficients_with_parameters(eq, [s.symbol for s in states], _parameter_names(flat))
-            if coeff is None:
-                raise UnsupportedConstructError(
-                    model, f"{flat.equation_origin[k]} is a nonlinear constraint between states", [s.name for s in states])
-            (ca_, cb), c0 = coeff
-            keep, drop, ck, cd = (states[0], states[1], ca_, cb)
-            # Keep the state with a fixed start value, so the initial condition survives.
-            if drop.fixed and not keep.fixed:
-                keep, drop, ck, cd = states[1], states[0], cb, ca_
-            expr = -(ck * keep.symbol + c0) / cd
-            dexpr = -(ck / cd) * flat.derivatives[keep.name]
-            drop_sym, drop_der = drop.symbol, flat.derivatives.pop(drop.name)
-            flat.equations.pop(k)
-            flat.equation_origin.pop(k)
-            flat.equations = [ca.substitute(e, ca.vertcat(drop_sym, drop_der), ca.vertcat(expr, dexpr))
-                              for e in flat.equations]
-            for z in flat.zero_crossings:
-                z.expression = ca.substitute(z.expression, drop_sym, expr)
-            for a in flat.assertions:
-                a.violated = ca.substitute(a.violated, drop_sym, expr)
-                a.arguments = [ca.substitute(x, drop_sym, expr) for x in a.arguments]
-            for r in flat.reinits:
-                r.condition = ca.substitute(r.condition, drop_sym, expr)
-                r.value = ca.substitute(r.value, drop_sym, expr)
-                if r.state == drop.name:
-                    raise UnsupportedConstructError(model, f"reinit of the alias state {drop.name}", [drop.name])
-            aliases = {n: ca.substitute(e, drop_sym, expr) for n, e in aliases.items()}
-            aliases[drop.name] = expr
-            drop.role = "alias"
-            changed = True
-            break
+    syms: list[ca.MX] = []
+    vals: list[ca.MX] = []
+    aliases: dict[str, ca.MX] = {}
+    keep_eqs: list[ca.MX] = []
+    keep_origin: list[str] = []
+    for eq, origin in zip(flat.equations, flat.equation_origin):
+        if unknown_syms and ca.depends_on(eq, unknown_vec):
+            keep_eqs.append(eq)
+            keep_origin.append(origin)
+            continue
+        if syms:
+            eq = ca.substitute(eq, ca.vertcat(*syms), ca.vertcat(*vals))
+        states = [flat.scalars[str(v)] for v in ca.symvar(eq)
+                  if str(v) in flat.scalars and flat.scalars[str(v)].role == "state"]
+        if not states:
+            raise UnsupportedConstructError(
+                model, f"{origin} relates only parameters once connected states are merged "
+                "(a redundant or contradictory equation)", [str(v) for v in ca.symvar(eq)])
+        coeff = _linear_coefficients_with_parameters(eq, [x.symbol for x in states], params)
+        if coeff is None:
+            raise UnsupportedConstructError(
+                model, f"{origin} is a nonlinear constraint between the states (a DAE of index above one, "
+                "which needs index reduction: declare fewer states, e.g. give a joint's relative "
+                "coordinates no der())", [x.name for x in states])
+        c, c0 = coeff
+        order = sorted(range(len(states)), key=lambda i: (states[i].fixed, -i))
+        drop_index = order[0]
+        drop = states[drop_index]
+        cd = c[drop_index]
+        expr = -(sum(c[i] * states[i].symbol for i in range(len(states)) if i != drop_index) + c0) / cd
+        dexpr = -sum(c[i] * flat.derivatives[states[i].name] for i in range(len(states)) if i != drop_index) / cd
+        if any(r.state == drop.name for r in flat.reinits):
+            raise UnsupportedConstructError(model, f"reinit of the state {drop.name}, which {origin} makes "
+                                            "an alias of other states", [drop.name])
+        drop_der = flat.derivatives.pop(drop.name)
+        vals = [ca.substitute(v, ca.vertcat(drop.symbol, drop_der), ca.vertcat(expr, dexpr)) for v in vals]
+        syms += [drop.symbol, drop_der]
+        vals += [expr, dexpr]
+        drop.role = "alias"
+    flat.equations, flat.equation_origin = keep_eqs, keep_origin
+    _substitute_all(flat, syms, vals)
+    for sym, val in zip(syms[0::2], vals[0::2]):
+        aliases[str(sym)] = val
     return aliases
 
 

@@ -476,7 +476,9 @@ class _Translator:
 
     def add_crossing(self, x: Value, y: Value, origin: str) -> None:
         expr = _fold(lambda p, q: p - q, x, y)
-        if not _depends(expr):
+        if not _depends(expr) or all(self.flat.scalars.get(str(v)) is not None
+                                     and self.flat.scalars[str(v)].role in ("parameter", "dependent")
+                                     for v in ca.symvar(expr)):
             return  # a relation of parameters only never switches during a run
         key = str(expr)
         if key in self.crossing_keys:

@@ -1,0 +1,390 @@
+"""The verification demo: build, simulate both routes, compare with the oracles, report.
+
+:func:`run_demo` takes each model of ``OmniWheels.Verification`` through the
+whole tool chain: it builds the FMU, simulates the model with Rumoca's own
+simulator (route ``native``) and with the FMU (route ``fmu``), compares each
+route with the model's closed-form solution from :mod:`harness.oracles` and
+the two routes with each other, and writes into the output directory
+
+- ``report.md``: one table row per model, then the details per signal;
+- ``<model>.png``: values and errors of the compared signals (:mod:`harness.plots`);
+- ``results/<model>.<route>.csv``: every route's result (MSL CSV layout).
+
+A :class:`~harness.errors.HarnessError` on one model (or one route) is written
+into the report and the run goes on; at the end :class:`DemoFailed` is raised
+if any model failed, so that the command line exits non-zero.
+
+Error measures. For each signal the *absolute* error is the largest
+``|result - oracle|`` over the result's own time points (the oracle is
+evaluated exactly there, so no interpolation enters); the *relative* error
+divides it by the signal's peak ``max|oracle|``, taken over the result's
+time points and a dense sampling of every contact (a 3 ms contact falls
+between the output points). The table shows the largest relative error over
+a model's signals. Routes are compared with each other on the output time
+points both have (event points excluded), relative to the larger peak of the
+two. Pass or fail is decided by :func:`harness.result.compare`, the
+csv-compare tube (tol 2e-3), against the oracle sampled on the same points.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import traceback
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from harness import library, native, oracles
+from harness.errors import HarnessError
+from harness.result import Result, compare
+
+__all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
+
+VERIFICATION_PACKAGE = "OmniWheels.Verification"
+ROUTES = ("native", "fmu")
+# csv-compare tolerance of the pass/fail tube (the Modelica Association default).
+TUBE_TOL = 2e-3
+# Points of the reference drawn inside each contact, which is shorter than an output interval.
+CONTACT_SAMPLES = 201
+# Two time points closer than this fraction of the time span are the two sides of one event.
+EVENT_PAIR_GAP = 1e-9
+
+
+class DemoFailed(HarnessError):
+    """At least one model failed in the demo; ``report`` is the report written anyway."""
+
+    def __init__(self, report: Path, failed: Sequence[str]) -> None:
+        self.report = Path(report)
+        self.failed = list(failed)
+        super().__init__(f"{len(self.failed)} model(s) failed the verification demo: "
+                         f"{', '.join(self.failed)}; see {self.report}")
+
+
+@dataclass
+class SignalError:
+    """Largest deviation of one signal: absolute, relative to the signal's peak, and where."""
+
+    signal: str
+    max_abs: float
+    max_rel: float
+    t_worst: float
+
+
+@dataclass
+class ModelReport:
+    """Everything the demo measured for one model."""
+
+    model: str
+    states: int | None = None
+    event_indicators: int | None = None
+    nonlinear_blocks: int | None = None
+    build_seconds: float | None = None
+    cached: bool | None = None
+    sim_seconds: dict[str, float] = field(default_factory=dict)
+    results: dict[str, Result] = field(default_factory=dict)
+    vs_oracle: dict[str, list[SignalError]] = field(default_factory=dict)
+    vs_routes: list[SignalError] = field(default_factory=list)
+    event_errors: dict[str, str] = field(default_factory=dict)
+    failures: list[str] = field(default_factory=list)
+    plot: Path | None = None
+
+    @property
+    def ok(self) -> bool:
+        """True when nothing failed."""
+        return not self.failures
+
+
+# --- comparisons --------------------------------------------------------------
+
+
+def _peak(values: np.ndarray) -> float:
+    """``max|values|``, or 0 for an empty array."""
+    return float(np.max(np.abs(values))) if values.size else 0.0
+
+
+def _signal_error(signal: str, time: np.ndarray, diff: np.ndarray, peak: float) -> SignalError:
+    """SignalError of a difference sampled at *time*, relative to *peak* (absolute when 0)."""
+    err = np.abs(diff)
+    i = int(np.argmax(err))
+    return SignalError(signal, float(err[i]), float(err[i]) / peak if peak > 0 else float(err[i]), float(time[i]))
+
+
+def compare_to_oracle(result: Result, oracle: Callable[[np.ndarray], dict[str, np.ndarray]],
+                      dense_time: np.ndarray | None = None) -> list[SignalError]:
+    """Errors of every oracle signal in *result*, the oracle evaluated at the result's times.
+
+    Raises KeyError when the result lacks a signal the oracle has.
+    """
+    ref = oracle(result.time)
+    dense = oracle(dense_time) if dense_time is not None and dense_time.size else {}
+    errors = []
+    for signal, values in ref.items():
+        peak = max(_peak(values), _peak(dense.get(signal, np.empty(0))))
+        errors.append(_signal_error(signal, result.time, result[signal] - values, peak))
+    return errors
+
+
+def _plain_points(t: np.ndarray) -> np.ndarray:
+    """Indices of time points that are not one side of an event (no neighbour at ~the same time)."""
+    gap = EVENT_PAIR_GAP * max(float(t[-1] - t[0]), 1.0) if t.size else 0.0
+    close = np.diff(t) <= gap
+    paired = np.zeros(t.size, dtype=bool)
+    paired[:-1] |= close
+    paired[1:] |= close
+    return np.flatnonzero(~paired)
+
+
+def event_times(result: Result) -> np.ndarray:
+    """Times at which the result holds two points (left and right limit of an event)."""
+    t = result.time
+    if t.size < 2:
+        return np.empty(0)
+    gap = EVENT_PAIR_GAP * max(float(t[-1] - t[0]), 1.0)
+    return t[:-1][np.diff(t) <= gap]
+
+
+def compare_routes(a: Result, b: Result, signals: Sequence[str]) -> list[SignalError]:
+    """Errors of *b* against *a* on the output time points both have (event points excluded)."""
+    ia, ib = _plain_points(a.time), _plain_points(b.time)
+    ta, tb = a.time[ia], b.time[ib]
+    span = max(float(a.time[-1] - a.time[0]), 1.0)
+    j = np.clip(np.searchsorted(tb, ta), 1, max(tb.size - 1, 1))
+    nearest = np.where(np.abs(tb[j - 1] - ta) <= np.abs(tb[np.minimum(j, tb.size - 1)] - ta), j - 1, j)
+    nearest = np.minimum(nearest, tb.size - 1)
+    match = np.abs(tb[nearest] - ta) <= 1e-9 * span
+    sa, sb = ia[match], ib[nearest[match]]
+    if not sa.size:
+        raise ValueError(f"the {a.route} and {b.route} results have no time point in common")
+    errors = []
+    for signal in signals:
+        if signal not in a or signal not in b:
+            continue
+        ya, yb = a[signal][sa], b[signal][sb]
+        errors.append(_signal_error(signal, a.time[sa], yb - ya, max(_peak(ya), _peak(yb))))
+    return errors
+
+
+def _event_check(model: str, route: str, found: np.ndarray, contacts: list[tuple[float, float]],
+                 t_end: float) -> tuple[str, str | None]:
+    """Summary of the events a route located against the oracle's, and a failure message or None."""
+    expected = np.array(sorted(t for pair in contacts for t in pair if t <= t_end))
+    found = np.sort(np.asarray(found, dtype=float))
+    if found.size != expected.size:
+        return (f"{found.size} events, expected {expected.size}",
+                f"{route}: located {found.size} events, the oracle has {expected.size} "
+                f"(at {', '.join(f'{t:.6g}' for t in expected)} s)")
+    err = float(np.max(np.abs(found - expected))) if found.size else 0.0
+    return f"{found.size} events, max time error {err:.2e} s", None
+
+
+# --- one model ----------------------------------------------------------------
+
+
+def _dense_contact_times(contacts: list[tuple[float, float]], t0: float, t1: float) -> np.ndarray:
+    """CONTACT_SAMPLES points inside every contact, clipped to [t0, t1]."""
+    pieces = [np.linspace(a, b, CONTACT_SAMPLES) for a, b in contacts]
+    t = np.concatenate(pieces) if pieces else np.empty(0)
+    return t[(t >= t0) & (t <= t1)]
+
+
+def _fill_build_counts(rep: ModelReport, fmu: Path) -> None:
+    """Event indicators and nonlinear blocks from the FMU itself when the build info lacks them."""
+    from fmpy import read_model_description
+
+    from harness.fmu import read_resource
+
+    if rep.event_indicators is None or rep.event_indicators < 0:
+        rep.event_indicators = int(read_model_description(str(fmu)).numberOfEventIndicators or 0)
+    if rep.nonlinear_blocks is None or rep.nonlinear_blocks < 0:
+        resource = read_resource(fmu)
+        rep.nonlinear_blocks = len(resource.get("residuals", [])) if resource is not None else None
+
+
+def _run_model(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
+    """Build, simulate, compare, write CSV and PNG for one model; failures go into the report."""
+    from harness import fmu as fmu_route
+    from harness import simulate
+    from harness.plots import plot_signals
+
+    rep = ModelReport(model)
+    try:
+        t = time.perf_counter()
+        info = fmu_route.build_fmu(model)
+        rep.build_seconds = time.perf_counter() - t
+        rep.cached, rep.states = info.cached, info.states
+        rep.event_indicators, rep.nonlinear_blocks = info.event_indicators, info.nonlinear_blocks
+        _fill_build_counts(rep, info.fmu)
+    except HarnessError as exc:
+        rep.failures.append(f"build: {exc}")
+
+    fmu_events = simulate.EventLog()
+    runs: dict[str, Callable[[], Result]] = {
+        "native": lambda: native.simulate(model, tolerance=tolerance),
+        "fmu": lambda: simulate.simulate_model(model, tolerance=tolerance, events=fmu_events),
+    }
+    for route in ROUTES:
+        if route == "fmu" and rep.build_seconds is None:
+            continue  # the build failure is already reported
+        try:
+            t = time.perf_counter()
+            result = runs[route]()
+            rep.sim_seconds[route] = time.perf_counter() - t
+        except HarnessError as exc:
+            rep.failures.append(f"{route}: {exc}")
+            continue
+        rep.results[route] = result
+        result.to_csv(out_dir / "results" / f"{model}.{route}.csv")
+
+    oracle_fn = oracles.ORACLES.get(model)
+    if oracle_fn is None:
+        rep.failures.append(f"no oracle for {model} in harness.oracles.ORACLES")
+        oracle = None
+        signals: tuple[str, ...] = tuple(next(iter(rep.results.values())).names[:6]) if rep.results else ()
+        dense = None
+    else:
+        exp = native.experiment_of(model)
+        oracle = oracle_fn
+        contacts = oracles.CONTACTS[model](exp.stop_time) if model in oracles.CONTACTS else []
+        dense = _dense_contact_times(contacts, exp.start_time, exp.stop_time)
+        signals = oracles.SIGNALS_TO_COMPARE.get(model, tuple(oracle_fn(np.zeros(1))))
+        for route, result in rep.results.items():
+            try:
+                rep.vs_oracle[route] = compare_to_oracle(result, oracle, dense)
+            except KeyError as exc:
+                rep.failures.append(f"{route}: {exc.args[0]}")
+                continue
+            grid = np.unique(np.concatenate([result.time, dense]))
+            reference = oracles.evaluate(model, grid)
+            for message in compare(result, reference, tol=TUBE_TOL):
+                rep.failures.append(f"{route} vs oracle (tube tol {TUBE_TOL:g}): {message}")
+            if model in oracles.CONTACTS:
+                found = fmu_events.times if route == "fmu" else event_times(result)
+                summary, failure = _event_check(model, route, np.asarray(found), contacts, exp.stop_time)
+                rep.event_errors[route] = summary
+                if failure:
+                    rep.failures.append(failure)
+    if set(ROUTES) <= set(rep.results):
+        a, b = rep.results["native"], rep.results["fmu"]
+        names = list(oracle(np.zeros(1))) if oracle is not None else [n for n in a.names if n in b]
+        try:
+            rep.vs_routes = compare_routes(a, b, names)
+        except ValueError as exc:
+            rep.failures.append(f"native vs fmu: {exc}")
+    if rep.results and signals:
+        try:
+            rep.plot = plot_signals(list(rep.results.values()), list(signals), oracle,
+                                    out_dir / f"{model}.png", title=model, reference_label="oracle",
+                                    dense_time=dense)
+        except (KeyError, ValueError) as exc:
+            rep.failures.append(f"plot: {exc}")
+    return rep
+
+
+# --- the report ---------------------------------------------------------------
+
+
+def _num(value: float | int | None, fmt: str) -> str:
+    """A table cell: formatted number, or a dash for a missing value."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "–"
+    return format(value, fmt)
+
+
+def _worst(errors: list[SignalError] | None) -> float | None:
+    """Largest relative error of a list, None for no list."""
+    if not errors:
+        return None
+    return max(e.max_rel for e in errors)
+
+
+def _short(model: str) -> str:
+    """The model name without the package prefix."""
+    return model.removeprefix(VERIFICATION_PACKAGE + ".")
+
+
+def _markdown(reports: list[ModelReport], tolerance: float | None, seconds: float) -> str:
+    """The text of report.md."""
+    tol = "the experiment annotation's" if tolerance is None else f"{tolerance:g}"
+    lines = [
+        "# OmniWheels verification demo",
+        "",
+        f"Tolerance: {tol}. Errors are the largest `|result - oracle|` over a model's signals, "
+        "relative to each signal's peak `max|oracle|` (details per signal below). "
+        f"Pass/fail: csv-compare tube with tol {TUBE_TOL:g} against the oracle, and the number of "
+        "located contact events. Build time marked *(cached)* when the FMU came from the cache.",
+        "",
+        "| model | states | event indicators | nonlinear blocks | build s | native s | fmu s "
+        "| native vs oracle | fmu vs oracle | native vs fmu | status |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for r in reports:
+        build = _num(r.build_seconds, ".2f") + (" (cached)" if r.cached else "")
+        lines.append(
+            f"| {_short(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
+            f"| {_num(r.nonlinear_blocks, 'd')} | {build} | {_num(r.sim_seconds.get('native'), '.3f')} "
+            f"| {_num(r.sim_seconds.get('fmu'), '.3f')} | {_num(_worst(r.vs_oracle.get('native')), '.2e')} "
+            f"| {_num(_worst(r.vs_oracle.get('fmu')), '.2e')} | {_num(_worst(r.vs_routes), '.2e')} "
+            f"| {'ok' if r.ok else '**FAIL**'} |"
+        )
+    lines += ["", f"{sum(r.ok for r in reports)} of {len(reports)} models ok; total {seconds:.1f} s.", ""]
+    for r in reports:
+        lines += [f"## {r.model}", ""]
+        if r.plot is not None:
+            lines += [f"![{_short(r.model)}]({r.plot.name})", ""]
+        if r.vs_oracle or r.vs_routes:
+            lines += ["| signal | comparison | max abs error | max rel error | at t [s] |",
+                      "|---|---|---:|---:|---:|"]
+            rows = [(f"{route} vs oracle", e) for route, errs in r.vs_oracle.items() for e in errs]
+            rows += [("fmu vs native", e) for e in r.vs_routes]
+            for what, e in sorted(rows, key=lambda row: row[1].signal):
+                lines.append(f"| `{e.signal}` | {what} | {e.max_abs:.3e} | {e.max_rel:.3e} | {e.t_worst:.6g} |")
+            lines.append("")
+        for route, summary in r.event_errors.items():
+            lines.append(f"- events, {route}: {summary}")
+        for route in ROUTES:
+            if route in r.results:
+                lines.append(f"- result: [`results/{r.model}.{route}.csv`](results/{r.model}.{route}.csv)")
+        if r.failures:
+            lines += ["", "Failures:", ""]
+            lines += ["```", *r.failures, "```"]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _default_models() -> list[str]:
+    """The simulatable models of the Verification package, in library order."""
+    return [c.name for c in library.simulatable_models() if c.name.startswith(VERIFICATION_PACKAGE + ".")]
+
+
+def run_demo(out_dir: Path, models: list[str] | None = None, *, tolerance: float | None = None) -> Path:
+    """Run the verification demo into *out_dir* and return the path of ``report.md``.
+
+    *models* defaults to every simulatable model of ``OmniWheels.Verification``;
+    *tolerance* to each model's experiment annotation. Prints one progress
+    line per model. Raises :class:`DemoFailed` (a HarnessError) after writing
+    the report when any model failed; an unexpected exception in one model is
+    recorded as that model's failure too, so the others still run.
+    """
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    names = list(models) if models else _default_models()
+    reports: list[ModelReport] = []
+    start = time.perf_counter()
+    for i, model in enumerate(names, start=1):
+        print(f"[{i}/{len(names)}] {model} ...", end=" ", flush=True)
+        try:
+            rep = _run_model(model, out_dir, tolerance)
+        except Exception as exc:  # noqa: BLE001 - one broken model must not hide the others
+            rep = ModelReport(model)
+            rep.failures.append(f"unexpected {type(exc).__name__}: {exc}\n{traceback.format_exc()}")
+        reports.append(rep)
+        print("ok" if rep.ok else f"FAILED ({rep.failures[0].splitlines()[0]})", flush=True)
+    path = out_dir / "report.md"
+    path.write_text(_markdown(reports, tolerance, time.perf_counter() - start), encoding="utf-8")
+    failed = [r.model for r in reports if not r.ok]
+    if failed:
+        raise DemoFailed(path, failed)
+    return path
