@@ -118,6 +118,10 @@ def plot_signals(
         if ax_e.lines:
             ax_e.legend(loc="best", fontsize="small")
         ax_e.set_ylabel(f"|error| of {signal}")
+        worst = max((float(np.max(line.get_ydata())) for line in ax_e.lines), default=0.0)
+        if worst > _ERROR_FLOOR:
+            # Show twelve decades below the largest error, not down to the floor of exact zeros.
+            ax_e.set_ylim(bottom=max(_ERROR_FLOOR, worst * 1e-12) / 2)
     axes[0][0].set_title("value")
     axes[0][1].set_title("absolute error (log scale)")
     for ax in axes[-1]:

@@ -134,14 +134,13 @@ def _fold(f: Callable[..., Any], *args: Value) -> Value:
 
 def _map(f: Callable[..., Any], *args: Value) -> Value:
     """Elementwise application with scalar broadcast over object arrays."""
-    arrays = [a for a in args if isinstance(a, np.ndarray)]
-    if not arrays:
+    if not any(isinstance(a, np.ndarray) for a in args):
         return f(*args)
-    shape = np.broadcast_shapes(*[a.shape for a in arrays])
+    shape = np.broadcast_shapes(*[a.shape for a in args if isinstance(a, np.ndarray)])
+    spread = [np.broadcast_to(a, shape) if isinstance(a, np.ndarray) else a for a in args]
     out = np.empty(shape, dtype=object)
     for idx in np.ndindex(shape):
-        out[idx] = f(*[a[idx] if isinstance(a, np.ndarray) and a.shape == shape else
-                       (np.broadcast_to(a, shape)[idx] if isinstance(a, np.ndarray) else a) for a in args])
+        out[idx] = f(*[a[idx] if isinstance(a, np.ndarray) else a for a in spread])
     return out
 
 
@@ -648,15 +647,27 @@ class _Translator:
             kind, body = next(iter(op.items()))
             if kind == "residual":
                 self.add_residual(self.eval(body["residual"], {}), f"equation {k + 1}")
+            elif kind == "structured" and body.get("scalar_view") == "RowMajorProjection":
+                # A whole-array equation: its domain only counts the elements.
+                for node in body["bodies"]:
+                    self.add_residual(self.eval(node, {}), f"array equation {k + 1}")
             elif kind == "structured":
+                if body.get("scalar_view") not in (None, "BinderSubstitution"):
+                    raise self.unsupported(f"structured equation with scalar view '{body.get('scalar_view')}'")
                 for binders in self.domain_bindings(body["domain"]):
                     env = {"__binders__": binders}
                     for node in body["bodies"]:
                         self.add_residual(self.eval(node, env), f"for-equation {k + 1} {sorted(binders.values())}")
             else:
                 raise self.unsupported(f"equation of kind '{kind}'")
+        for event in self.s.get("time_events", []):
+            # Relations of time alone; an event indicator time - t_k finds them exactly.
+            instant = event.get("instant") if isinstance(event, dict) else None
+            if not instant:
+                raise self.unsupported(f"time event {event}")
+            self.add_crossing(self.flat.time, instant["num"] / instant["den"], "time event")
         for section in ("initialization_equation_operations", "discrete_real_equations", "clocks", "delays",
-                        "previous_values", "time_events", "structured_roots", "discrete_value_owners"):
+                        "previous_values", "structured_roots", "discrete_value_owners"):
             if self.s.get(section):
                 raise self.unsupported(f"{section.replace('_', ' ')} (not exported by the CasADi route)")
 
