@@ -190,19 +190,6 @@ def _dense_contact_times(contacts: list[tuple[float, float]], t0: float, t1: flo
     return t[(t >= t0) & (t <= t1)]
 
 
-def _fill_build_counts(rep: ModelReport, fmu: Path) -> None:
-    """Event indicators and nonlinear blocks from the FMU itself when the build info lacks them."""
-    from fmpy import read_model_description
-
-    from harness.fmu import read_resource
-
-    if rep.event_indicators is None or rep.event_indicators < 0:
-        rep.event_indicators = int(read_model_description(str(fmu)).numberOfEventIndicators or 0)
-    if rep.nonlinear_blocks is None or rep.nonlinear_blocks < 0:
-        resource = read_resource(fmu)
-        rep.nonlinear_blocks = len(resource.get("residuals", [])) if resource is not None else None
-
-
 def _run_model(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
     """Build, simulate, compare, write CSV and PNG for one model; failures go into the report."""
     from harness import fmu as fmu_route
@@ -213,10 +200,9 @@ def _run_model(model: str, out_dir: Path, tolerance: float | None) -> ModelRepor
     try:
         t = time.perf_counter()
         info = fmu_route.build_fmu(model)
-        rep.build_seconds = time.perf_counter() - t
+        rep.build_seconds = info.seconds if info.cached else time.perf_counter() - t
         rep.cached, rep.states = info.cached, info.states
         rep.event_indicators, rep.nonlinear_blocks = info.event_indicators, info.nonlinear_blocks
-        _fill_build_counts(rep, info.fmu)
     except HarnessError as exc:
         rep.failures.append(f"build: {exc}")
 

@@ -107,7 +107,7 @@ def test_nonlinear_algebraic_loop_matches_scipy(params: dict[str, float], fmus: 
     # the implicit relation itself holds at every output point
     d = params.get("d", 2.0)
     np.testing.assert_allclose(r["v"], r["F"] / d + 0.1 * np.sinh(r["F"]), atol=1e-9)
-    assert info.nonlinear_blocks in (1, -1)  # -1: read from the cache, which does not record it
+    assert info.nonlinear_blocks == 1
 
 
 # ------------------------------------------------------------------ state events

@@ -35,7 +35,8 @@ def build_fmu(
     key = cache_key(model, library.source_hash(root), options)
     out = (cache_dir or DEFAULT_CACHE) / f"{model}-{key}.fmu"
     if out.exists() and not force:
-        resource = read_resource(out) or {}
-        return BuildInfo(out, True, time.perf_counter() - t0, len(resource.get("states", [])), -1, -1)
+        counts = (read_resource(out) or {}).get("counts", {})
+        return BuildInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts.get("states", -1),
+                         counts.get("event_indicators", -1), counts.get("nonlinear_blocks", -1))
     handle = native.load(model, library_file=library_file)
     return export_model(model, handle.to_dict("dae"), out, options)

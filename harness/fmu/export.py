@@ -55,6 +55,8 @@ class ExportOptions:
 
 @dataclass
 class BuildInfo:
+    """An FMU and how it came about; ``seconds`` is the time its generation took, also when cached."""
+
     fmu: Path
     cached: bool
     seconds: float
@@ -158,6 +160,12 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
         "parameter_defaults": {p.name: p.start for p in params},
         "states": [s.name for s in em.states],
         "start_values": start_fn.serialize(),
+        "counts": {
+            "states": len(em.states),
+            "event_indicators": len(flat.zero_crossings) + len(flat.reinits),
+            "nonlinear_blocks": sum(1 for b in em.blocks if not b.linear),
+            "equations": len(em.assignments),
+        },
     }
     return dae, resource
 
@@ -232,6 +240,7 @@ def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) 
             raise CompileError(model, str(error), compiler="gcc (CasADi FMU sources)") from None
         packed = Path(dae.pack_fmu(files, {}))
         md = zipfile.ZipFile(packed).read("modelDescription.xml").decode()
+        resource["counts"]["build_seconds"] = round(time.perf_counter() - t0, 3)
         _rewrite_zip(packed, {
             "modelDescription.xml": _patch_model_description(md, em, options).encode(),
             RESOURCE: json.dumps(resource).encode(),
@@ -241,9 +250,8 @@ def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) 
     finally:
         os.chdir(cwd)
         shutil.rmtree(workdir, ignore_errors=True)
-    nonlinear = sum(1 for b in em.blocks if not b.linear)
-    return BuildInfo(out, False, time.perf_counter() - t0, len(em.states),
-                     len(flat.zero_crossings) + len(flat.reinits), nonlinear)
+    return BuildInfo(out, False, time.perf_counter() - t0, resource["counts"]["states"],
+                     resource["counts"]["event_indicators"], resource["counts"]["nonlinear_blocks"])
 
 
 def read_resource(fmu: Path) -> dict | None:

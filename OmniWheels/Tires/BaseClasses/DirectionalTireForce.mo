@@ -1,0 +1,71 @@
+within OmniWheels.Tires.BaseClasses;
+model DirectionalTireForce
+  "Tire force along one axis only: slip of eqs. (5)/(6), TMeasy curve at load, dynamics of eq. (2)"
+  parameter Units.Force FzNom = 3000 "Nominal load of the first table (> 0)"
+    annotation (Dialog(group="Load tables"));
+  parameter OmniWheels.Tires.Records.CurveTable atNom "Curve at FzNom"
+    annotation (Dialog(group="Load tables"));
+  parameter OmniWheels.Tires.Records.CurveTable atTwiceNom(
+    dF0=83000, sM=0.14, FM=5800, sS=0.6, FS=5000) "Curve at 2*FzNom"
+    annotation (Dialog(group="Load tables"));
+  parameter Units.TranslationalSpringConstant c = 1e5 "Tire stiffness along the axis (>= 0)"
+    annotation (Dialog(group="First-order dynamics"));
+  parameter Units.TranslationalDampingConstant d = 1500 "Tire damping along the axis (>= 0)"
+    annotation (Dialog(group="First-order dynamics"));
+  parameter Units.Velocity vNum = 0.01 "v_num of eq. (5) (> 0)"
+    annotation (Dialog(group="Slip"));
+  parameter String name = "data.x" "Name of the tables in messages";
+
+  input Units.Force Fz "Vertical load (set by the enclosing model)";
+  input Units.Velocity vSlip
+    "Slip velocity of the contact point along the force axis (set by the enclosing model)";
+  input Units.Velocity vRoll "Rolling speed R*|Omega| (>= 0; set by the enclosing model)";
+  Units.SlipRatio s "Slip along the axis, -vSlip/(vRoll + vNum) (eqs. 5 and 6)";
+  Units.Force F "Dynamic force on the wheel along the axis (opposes vSlip)";
+
+  OmniWheels.Tires.BaseClasses.LoadDependentCurve curve(
+    FzNom=FzNom, atNom=atNom, atTwiceNom=atTwiceNom, name=name) "Curve at the load";
+  OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflection(
+    c=c, d=d, name=name + ": c/d") "First-order dynamics";
+
+equation
+  assert(vNum > 0, "vNum = " + String(vNum)
+    + " m/s is invalid: the slip regularisation v_num must be > 0");
+  curve.Fz = Fz;
+  s = -vSlip/(vRoll + vNum);
+  deflection.vSlip = vSlip;
+  deflection.k = OmniWheels.Tires.Functions.steadyStateForceOverSlip(
+    s, curve.dF0, curve.sM, curve.FM, curve.sS, curve.FS)/(vRoll + vNum);
+  F = deflection.F;
+
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Line(points={{-80,0},{80,0}}, color={0,0,0}, thickness=0.5),
+      Polygon(points={{80,0},{55,12},{55,-12},{80,0}}, lineColor={0,0,0},
+        fillColor={0,0,0}, fillPattern=FillPattern.Solid),
+      Text(extent={{-100,100},{100,60}}, textColor={0,0,255}, textString="%name")}),
+    Documentation(info="<html>
+<p>
+The Rill/TMeasy force along a single axis, for wheels whose contact can
+transmit force in one direction only: the single-roller omni/Mecanum wheel of
+section 2.3.2, which generates force only along the roller axis
+<code>We_fw</code> and none along the free-rolling direction. The enclosing
+model projects the slip velocity of the contact point on the axis (eq. 6) and
+passes the load and the rolling speed; this model computes
+</p>
+<pre>
+  s = -vSlip/(vRoll + vNum)                         (eqs. 5 and 6, signed)
+  curve parameters at Fz                            (eq. 3, LoadDependentCurve)
+  k = steadyStateForceOverSlip(s, ...)/(vRoll + vNum)
+  F = c*e + d*der(e),  der(e) = -(k*vSlip + c*e)/(k + d)   (eq. 2)
+</pre>
+<p>
+In steady state <code>F = steadyStateForce(s, dF0, sM, FM, sS, FS)</code> at
+the load-interpolated parameters. The defaults are the longitudinal tables of
+<a href=\"modelica://OmniWheels.Tires.Records.TireData\">TireData</a> and the
+dynamics of eq. (2). Parameter checks (tables, <code>FzNom</code>,
+<code>c</code>, <code>d</code>, <code>vNum</code>) stop the simulation with
+the parameter's name in the message.
+</p>
+</html>"));
+end DirectionalTireForce;

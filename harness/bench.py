@@ -1,0 +1,81 @@
+"""Benchmark: real-time factors of the simulation routes (``make bench``).
+
+Prints, per model, the best of ``--repeat`` wall-clock times of Rumoca's
+native simulation and of the FMU route (the FMU built beforehand, so that
+only integration is timed), the real-time factor of each (model time / wall
+time; above 1 is faster than real time) and their ratio.  Speed is measured
+here, never asserted in the tests: a busy machine would make such tests flaky.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import dataclass
+
+from harness import library, native
+from harness.errors import HarnessError
+from harness.fmu import build_fmu
+from harness.simulate import SolverOptions, simulate_fmu
+
+
+@dataclass
+class Timing:
+    model: str
+    model_time: float
+    build_s: float
+    native_s: float
+    fmu_s: float
+
+    @property
+    def native_rtf(self) -> float:
+        return self.model_time / self.native_s
+
+    @property
+    def fmu_rtf(self) -> float:
+        return self.model_time / self.fmu_s
+
+
+def _best(run, repeat: int) -> float:
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        run()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def measure(model: str, repeat: int = 3) -> Timing:
+    exp = native.experiment_of(model)
+    t0 = time.perf_counter()
+    info = build_fmu(model)
+    build_s = time.perf_counter() - t0 if not info.cached else info.seconds
+    options = SolverOptions(exp.start_time, exp.stop_time, exp.interval, exp.rtol)
+    native.load(model)  # compile once, time the simulation only
+    native_s = _best(lambda: native.simulate(model), repeat)
+    fmu_s = _best(lambda: simulate_fmu(info.fmu, options, model=model), repeat)
+    return Timing(model, exp.stop_time - exp.start_time, build_s, native_s, fmu_s)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m harness.bench", description=__doc__.splitlines()[0])
+    p.add_argument("models", nargs="*", help="default: every simulatable model")
+    p.add_argument("--repeat", type=int, default=3)
+    args = p.parse_args(argv)
+    models = args.models or [c.name for c in library.simulatable_models()]
+    print(f"{'model':58s} {'T/s':>6s} {'native s':>9s} {'RTF':>8s} {'fmu s':>8s} {'RTF':>8s} {'fmu/native':>10s}")
+    failures = 0
+    for model in models:
+        try:
+            t = measure(model, args.repeat)
+        except HarnessError as error:
+            failures += 1
+            print(f"{model:58s} failed: {error}")
+            continue
+        print(f"{model:58s} {t.model_time:6.2f} {t.native_s:9.3f} {t.native_rtf:8.1f} {t.fmu_s:8.3f} "
+              f"{t.fmu_rtf:8.1f} {t.fmu_s / t.native_s:10.2f}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
