@@ -247,18 +247,18 @@ def causalize(flat: FlatModel) -> ExplicitModel:
     u = ca.vertcat(*unknown_syms)
     r = ca.vertcat(*flat.equations)
     sp = ca.jacobian_sparsity(r, u)
+    nb, rowperm, colperm, rowblock, colblock, coarse_rows, coarse_cols = sp.btf()
     if ca.sprank(sp) < n_unk:
-        # name the equations/unknowns outside the maximum matching
-        _, rowperm, colperm, rowblock, colblock, _, _ = sp.btf()
+        # CasADi's Dulmage-Mendelsohn blocks: over-determined rows first (the
+        # unmatched ones in coarse_rows[0]:[1]), unmatched columns last.
+        free = [unknown_names[c] for c in colperm[coarse_cols[3]:coarse_cols[4]]]
+        extra = [flat.equation_origin[r] for r in rowperm[coarse_rows[0]:coarse_rows[1]]]
         raise UnsupportedConstructError(
-            model, "the equations are structurally singular (some unknowns are determined by no equation, "
-            "others by several)", unknown_names[:20])
-    nb, rowperm, colperm, rowblock, colblock, _, _ = sp.btf()
+            model, "the equations are structurally singular: no equation determines the variables listed, "
+            f"while {', '.join(extra[:5]) or 'other equations'} over-determine(s) the rest", free[:20])
     assignments: list[tuple[str, ca.MX]] = []
     blocks: list[Block] = []
     residuals: list[tuple[str, ca.MX]] = []
-    known_sub_syms: list[ca.MX] = []
-    known_sub_vals: list[ca.MX] = []
     start_of = {f"der({s.name})": 0.0 for s in states}
     start_of.update({s.name: s.start for s in flat.of_role("algebraic")})
     for b in range(nb):

@@ -172,6 +172,7 @@ class _Translator:
             raise UnsupportedConstructError(
                 model, f"Rumoca DAE schema version {version} (the exporter reads version {SCHEMA_VERSION}; pin rumoca==0.10.2)")
         self.s = dae["storage"]
+        self.sources = {f[0]: (f[1], f[2]) for f in dae.get("source_map", {}).get("files", [])}
         ex = self.s["expressions"]
         self.nodes: list[dict[str, Any]] = ex["nodes"]
         self.operands: list[int] = ex["operands"]
@@ -646,18 +647,19 @@ class _Translator:
         for k, op in enumerate(self.s["continuous_equation_operations"]):
             kind, body = next(iter(op.items()))
             if kind == "residual":
-                self.add_residual(self.eval(body["residual"], {}), f"equation {k + 1}")
+                self.add_residual(self.eval(body["residual"], {}), self.where(body, f"equation {k + 1}"))
             elif kind == "structured" and body.get("scalar_view") == "RowMajorProjection":
                 # A whole-array equation: its domain only counts the elements.
                 for node in body["bodies"]:
-                    self.add_residual(self.eval(node, {}), f"array equation {k + 1}")
+                    self.add_residual(self.eval(node, {}), self.where(body, f"array equation {k + 1}"))
             elif kind == "structured":
                 if body.get("scalar_view") not in (None, "BinderSubstitution"):
                     raise self.unsupported(f"structured equation with scalar view '{body.get('scalar_view')}'")
                 for binders in self.domain_bindings(body["domain"]):
                     env = {"__binders__": binders}
                     for node in body["bodies"]:
-                        self.add_residual(self.eval(node, env), f"for-equation {k + 1} {sorted(binders.values())}")
+                        self.add_residual(self.eval(node, env), self.where(
+                            body, f"for-equation {k + 1} at {sorted(binders.values())}"))
             else:
                 raise self.unsupported(f"equation of kind '{kind}'")
         for event in self.s.get("time_events", []):
@@ -670,6 +672,18 @@ class _Translator:
                         "previous_values", "structured_roots", "discrete_value_owners"):
             if self.s.get(section):
                 raise self.unsupported(f"{section.replace('_', ' ')} (not exported by the CasADi route)")
+
+    def where(self, body: dict[str, Any], fallback: str) -> str:
+        """``file:line: source text`` of an equation, from Rumoca's provenance spans."""
+        span = (body.get("provenance") or {}).get("span")
+        if not span or span.get("source") not in self.sources:
+            return fallback
+        path, text = self.sources[span["source"]]
+        line = text.count("\n", 0, span["start"]) + 1
+        snippet = " ".join(text[span["start"]:span["end"]].split())
+        if len(snippet) > 80:
+            snippet = snippet[:77] + "..."
+        return f"{fallback} ({path}:{line}: {snippet})"
 
     def condition(self, c: int) -> Value:
         node = self.s["conditions"][c]["node"]

@@ -18,8 +18,8 @@ model FirstOrderDeflection "First-order tire dynamics of eq. (2) in one directio
   Units.Force F "Dynamic tire force on the wheel in this direction, eq. (2)";
 
 protected
-  constant Units.TranslationalDampingConstant dReg = 1
-    "Added to d + k in the deflection rate: keeps it finite for d = 0 at lift-off (k = 0); 1e-3 of a typical d, so it shifts the time constant by 1e-5 s at c = 1e5 N/m";
+  constant Units.TranslationalDampingConstant dMin = 1
+    "Lower bound of k + d in the deflection rate: keeps it finite for d = 0 at lift-off (k = 0); below any real tire damping (about 1e3 N.s/m), so it is inactive for d >= 1 N.s/m";
 
 equation
   assert(c >= 0, name + ": the stiffness c = " + String(c) + " N/m is invalid: it must be >= 0");
@@ -27,7 +27,7 @@ equation
   de = der(e);
   // The massless tread moves with vSlip + de over the ground; the ground force on
   // it, -k*(vSlip + de), balances the carcass force c*e + d*de (Rill).
-  (k + d + dReg)*de = -(k*vSlip + c*e);
+  de = -(k*vSlip + c*e)/noEvent(max(k + d, dMin));
   F = c*e + d*de;
 
   annotation (
@@ -75,10 +75,11 @@ With Table 1's <code>dF0</code> = 50000 N, c = 1e5 N/m, d = 1500 N s/m at
 </p>
 <p>
 Without load (<code>k = 0</code>) the deflection relaxes with <code>d/c</code>
-and the force is exactly zero (<code>c*e + d*der(e) = 0</code>). A constant
-<code>dReg</code> = 1 N s/m is added to <code>k + d</code> in the rate
-equation only, so that <code>d = 0</code> stays solvable at lift-off; it is
-0.07% of a typical <code>d</code>.
+and the force is exactly zero (<code>c*e + d*der(e) = 0</code>). The
+denominator <code>k + d</code> is bounded below by a constant
+<code>dMin</code> = 1 N s/m so that <code>d = 0</code> stays solvable at
+lift-off; with any real damping (<code>d &gt;= 1</code> N s/m) the bound is
+inactive and eq. (2) holds exactly.
 </p>
 <p>
 Sign convention: <code>vSlip</code> is the velocity of the wheel's contact

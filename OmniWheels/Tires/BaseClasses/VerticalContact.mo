@@ -9,7 +9,6 @@ model VerticalContact "Normal force from penetration: spring and damper that nev
   input Units.Length p "Penetration of the tire into the ground (> 0 in contact; set by the enclosing model)";
   input Units.Velocity pDot "Penetration rate (= der(p); set by the enclosing model)";
   Units.Force Fz "Normal force of the ground on the tire (>= 0, upwards)";
-  Boolean inContact "The tire touches the ground (p > 0)";
 
 equation
   assert(c >= 0, name + ": the vertical stiffness c = " + String(c)
@@ -19,8 +18,7 @@ equation
   // Touch-down and lift-off are physical events: plain if, no noEvent, so that
   // the solver locates them. The max() keeps the damper from pulling the tire
   // down while it springs back out of the ground.
-  inContact = p > 0;
-  Fz = if inContact then max(c*p + d*pDot, 0) else 0;
+  Fz = if p > 0 then max(c*p + d*pDot, 0) else 0;
 
   annotation (
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={

@@ -1,0 +1,33 @@
+within OmniWheels.Tires.Examples;
+model LoadInterpolation "Figure 5: eq. (3), a tire parameter over the vertical load"
+  extends OmniWheels.Icons.Example;
+  parameter Units.Force FzNom = 3000 "Nominal load" annotation (Dialog(group="Load tables"));
+  parameter Real atNom = 50000 "Parameter value at FzNom (default: dF0x of Table 1, in N)"
+    annotation (Dialog(group="Load tables"));
+  parameter Real atTwiceNom = 83000 "Parameter value at 2*FzNom (default: dF0x of TireData, in N)"
+    annotation (Dialog(group="Load tables"));
+  parameter Real FzRate(unit="N/s") = 3000 "Load rate of the sweep" annotation (Dialog(group="Sweep"));
+  Units.Force Fz "Vertical load";
+  Real value "Quadratic load interpolation, eq. (3)";
+  Real valueLinear "Linear load interpolation (used for the slips)";
+equation
+  Fz = FzRate*time;
+  value = OmniWheels.Tires.Functions.loadDependency(Fz, FzNom, atNom, atTwiceNom);
+  valueLinear = OmniWheels.Tires.Functions.linearLoadDependency(Fz, FzNom, atNom, atTwiceNom);
+
+  annotation (
+    experiment(StartTime=0, StopTime=3, Interval=0.01, Tolerance=1e-6),
+    Documentation(info="<html>
+<p>
+Sweeps the load from 0 to <code>3*FzNom</code> and evaluates
+<a href=\"modelica://OmniWheels.Tires.Functions.loadDependency\">loadDependency</a>
+(eq. 3) and
+<a href=\"modelica://OmniWheels.Tires.Functions.linearLoadDependency\">linearLoadDependency</a>.
+Plot <code>value</code> over <code>Fz</code> to see Figure 5 of the paper: a
+degressive parabola through 0, through <code>atNom</code> = 50000 at
+<code>FzNom</code> = 3000 N (at t = 1 s) and <code>atTwiceNom</code> = 83000 at
+6000 N (t = 2 s); <code>valueLinear</code> is the straight line through the two
+table values. No states.
+</p>
+</html>"));
+end LoadInterpolation;

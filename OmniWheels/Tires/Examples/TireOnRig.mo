@@ -1,0 +1,96 @@
+within OmniWheels.Tires.Examples;
+model TireOnRig "Tire on a test rig with prescribed speed, spin and load: a longitudinal slip sweep"
+  extends OmniWheels.Icons.Example;
+
+  parameter Units.Velocity vRoll = 5
+    "Rolling speed rD*omega of the wheel (the spin follows from it)"
+    annotation (Dialog(group="Kinematics"));
+  parameter Units.SlipRatio sx0 = -0.6 "Longitudinal slip at t = 0"
+    annotation (Dialog(group="Longitudinal slip"));
+  parameter Real sxRate(unit="1/s") = 0.1 "Rate of the longitudinal slip sweep"
+    annotation (Dialog(group="Longitudinal slip"));
+  parameter Units.SlipRatio sxStep = 0 "Step of the longitudinal slip at tStep"
+    annotation (Dialog(group="Longitudinal slip"));
+  parameter Units.SlipRatio sy0 = 0 "Lateral slip at t = 0"
+    annotation (Dialog(group="Lateral slip"));
+  parameter Real syRate(unit="1/s") = 0 "Rate of the lateral slip sweep"
+    annotation (Dialog(group="Lateral slip"));
+  parameter Units.SlipRatio syStep = 0 "Step of the lateral slip at tStep"
+    annotation (Dialog(group="Lateral slip"));
+  parameter Units.Time tStep = 0.1 "Time of the slip steps" annotation (Dialog(group="Steps"));
+  parameter Units.Force Fz0 = 3000 "Static load, prescribed through the wheel-centre height"
+    annotation (Dialog(group="Load"));
+  parameter Units.Time tLift = 1e10 "Time from which the wheel centre rises"
+    annotation (Dialog(group="Load"));
+  parameter Units.Velocity vLift = 0.05 "Rising speed of the wheel centre after tLift"
+    annotation (Dialog(group="Load"));
+
+  parameter OmniWheels.Tires.Records.TireData data "Tire data (Table 1 and TireData defaults)"
+    annotation (Dialog(group="Tire"));
+
+  replaceable OmniWheels.Tires.TMeasyTire tire(data=data) constrainedby
+    OmniWheels.Tires.Interfaces.PartialTire "Tire under test"
+    annotation (choicesAllMatching=true, Placement(transformation(extent={{-20,-20},{20,20}})));
+  OmniWheels.Tires.BaseClasses.DirectionalTireForce roller(
+    FzNom=data.FzNom, atNom=data.xNom, atTwiceNom=data.x2Nom,
+    c=data.cx, d=data.dx, vNum=data.vNum, name="data.x")
+    "Force along We_x alone, as a single-roller wheel computes it, fed with the same kinematics and load"
+    annotation (Placement(transformation(extent={{40,-20},{80,20}})));
+
+  Units.SlipRatio sxSet "Prescribed longitudinal slip";
+  Units.SlipRatio sySet "Prescribed lateral slip";
+  Units.Height hSet "Prescribed height of the wheel centre";
+
+equation
+  // The slips are imposed exactly: with the rolling speed vRoll = rD*omega,
+  // sx = (vRoll - vx)/(|vRoll| + vNum) and sy = -vy/(|vRoll| + vNum) (eq. 5).
+  sxSet = sx0 + sxRate*time + (if time >= tStep then sxStep else 0);
+  sySet = sy0 + syRate*time + (if time >= tStep then syStep else 0);
+  tire.omega = vRoll/tire.rD;
+  tire.vx = vRoll - sxSet*(abs(vRoll) + data.vNum);
+  tire.vy = -sySet*(abs(vRoll) + data.vNum);
+  // The static penetration Fz0/cz gives the load Fz0 while vz = 0.
+  hSet = data.R0 - Fz0/data.cz + (if time >= tLift then vLift*(time - tLift) else 0);
+  tire.h = hSet;
+  tire.vz = if time >= tLift then vLift else 0;
+
+  roller.Fz = tire.fz;
+  roller.vSlip = tire.vx - tire.rD*tire.omega;
+  roller.vRoll = tire.rD*abs(tire.omega);
+
+  annotation (
+    experiment(StartTime=0, StopTime=12, Interval=0.001, Tolerance=1e-6),
+    Documentation(info="<html>
+<p>
+A tire on a test rig: the wheel centre moves at a prescribed speed and height,
+the wheel spins at a prescribed rate, and the slips are imposed exactly through
+these kinematics (with the rolling speed <code>vRoll = rD*omega</code>):
+</p>
+<pre>
+  sx = sx0 + sxRate*time (+ sxStep from tStep on),   vx = vRoll - sx*(|vRoll| + vNum)
+  sy = sy0 + syRate*time (+ syStep from tStep on),   vy = -sy*(|vRoll| + vNum)
+  h  = R0 - Fz0/cz (+ vLift*(time - tLift) from tLift on)
+</pre>
+<p>
+The default sweeps the longitudinal slip from -0.6 to 0.6 in 12 s at
+3000 N and 5 m/s. Plot <code>tire.fx</code> over <code>sxSet</code>: it follows
+the longitudinal curve of Table 1 (maximum 3000 N at 0.15, sliding 2800 N
+beyond 0.4), lagging slightly behind it because of the first-order dynamics:
+at 0.1/s and a time constant of about 0.115 s the lag near zero slip is about
+0.0115 in slip, i.e. 575 N; for steady-state values hold the slip
+(<code>sxRate = 0</code>). <code>roller.F</code> is the force of
+<a href=\"modelica://OmniWheels.Tires.BaseClasses.DirectionalTireForce\">DirectionalTireForce</a>
+with the same data and kinematics: equal to <code>tire.fx</code> as long as
+<code>sy = 0</code>.
+</p>
+<p>
+The tire is <code>replaceable</code> (constrained by
+<a href=\"modelica://OmniWheels.Tires.Interfaces.PartialTire\">PartialTire</a>).
+<a href=\"modelica://OmniWheels.Tires.Examples.TireLateralSlip\">TireLateralSlip</a>,
+<a href=\"modelica://OmniWheels.Tires.Examples.TireSlipStep\">TireSlipStep</a> and
+<a href=\"modelica://OmniWheels.Tires.Examples.TireLiftOff\">TireLiftOff</a> are this
+rig with other parameters. States: <code>tire.deflectionX.e</code>,
+<code>tire.deflectionY.e</code>, <code>roller.deflection.e</code>.
+</p>
+</html>"));
+end TireOnRig;
