@@ -11,6 +11,7 @@ the FMU's event indicators, and every event is recorded in the result.
 
 from __future__ import annotations
 
+import ctypes
 import shutil
 import tempfile
 from dataclasses import dataclass, field
@@ -249,6 +250,10 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         except RuntimeError as error:
             raise SimulationError(name, "fmu", f"CVode failed at t = {t:.9g}: {error}") from None
         instance.setTime(t)
+        if nx == 0:
+            # CasADi's FMU re-evaluates its equations when states are set, not when only
+            # the time is: without states, setting none of them marks the new time.
+            instance.setContinuousStates((ctypes.c_double * 1)(), 0)
         step_event = False
         if md.modelExchange.needsCompletedIntegratorStep:
             step_event, terminate = instance.completedIntegratorStep()

@@ -116,6 +116,47 @@ package Constructs
   equation
     der(x) = if time < 1 then 1 elseif time < 2 then 2 else 3;
   end ElseIf;
+  connector Frame
+    Real x; Real y; Real phi;
+    flow Real fx; flow Real fy; flow Real t;
+  end Frame;
+  model Body
+    parameter Real m = 2;
+    parameter Real I = 0.5;
+    Frame frame;
+    Real x(start=0, fixed=true); Real y(start=0, fixed=true); Real phi(start=0, fixed=true);
+    Real vx(start=1, fixed=true); Real vy(start=0, fixed=true); Real w(start=2, fixed=true);
+  equation
+    frame.x = x; frame.y = y; frame.phi = phi;
+    der(x) = vx; der(y) = vy; der(phi) = w;
+    m*der(vx) = frame.fx; m*der(vy) = frame.fy; I*der(w) = frame.t;
+  end Body;
+  model PointDamper "damps the velocity of a point fixed to the frame: der() of a rotated position"
+    parameter Real rx = 0.5;
+    parameter Real ry = 0.2;
+    parameter Real d = 3;
+    Frame frame;
+    Real px; Real py;
+  equation
+    px = frame.x + cos(frame.phi)*rx - sin(frame.phi)*ry;
+    py = frame.y + sin(frame.phi)*rx + cos(frame.phi)*ry;
+    frame.fx = d*der(px);
+    frame.fy = d*der(py);
+    frame.t = (px - frame.x)*frame.fy - (py - frame.y)*frame.fx;
+  end PointDamper;
+  model IndexReduction
+    Body body;
+    PointDamper damper;
+  equation
+    connect(body.frame, damper.frame);
+  end IndexReduction;
+  model PrescribedMotion
+    Real carrier;
+    Real v;
+  equation
+    carrier = sin(2*time);
+    v = der(carrier);
+  end PrescribedMotion;
   model NoEventSwitch
     Real x(start=1, fixed=true);
   equation
@@ -183,6 +224,29 @@ def _else_if(r, events, info) -> None:
     np.testing.assert_allclose(events[:2], [1.0, 2.0], atol=1e-9)
 
 
+def _index_reduction(r, events, info) -> None:
+    """A body dragged by a damper at an off-centre point, integrated independently by SciPy."""
+    from scipy.integrate import solve_ivp
+
+    m, inertia, rx, ry, d = 2.0, 0.5, 0.5, 0.2, 3.0
+
+    def rhs(_t: float, y: np.ndarray) -> list[float]:
+        _, _, phi, vx, vy, w = y
+        ox, oy = math.cos(phi) * rx - math.sin(phi) * ry, math.sin(phi) * rx + math.cos(phi) * ry
+        fx, fy = -d * (vx - w * oy), -d * (vy + w * ox)  # the damper's force on the body
+        return [vx, vy, w, fx / m, fy / m, (ox * fy - oy * fx) / inertia]
+
+    ref = solve_ivp(rhs, (0, r.time[-1]), [0, 0, 0, 1, 0, 2], t_eval=r.time, rtol=1e-12, atol=1e-13)
+    for k, name in enumerate(["x", "y", "phi", "vx", "vy", "w"]):
+        np.testing.assert_allclose(r[f"body.{name}"], ref.y[k], atol=1e-7, err_msg=name)
+    assert info.states == 6  # the damper's point positions are no states of their own
+
+
+def _prescribed_motion(r, events, info) -> None:
+    np.testing.assert_allclose(r["v"], 2 * np.cos(2 * r.time), atol=1e-12)
+    assert info.states == 0
+
+
 def _no_event(r, events, info) -> None:
     t = r.time
     np.testing.assert_allclose(r["x"], np.where(t < 0.5, 1 - t, 0.5 - 2 * (t - 0.5)), atol=1e-6)
@@ -198,6 +262,8 @@ CASES = [
     Case("MaxOfTime", 2.0, _max_of_time),
     Case("ElseIf", 3.0, _else_if),
     Case("NoEventSwitch", 1.0, _no_event),
+    Case("IndexReduction", 2.0, _index_reduction),
+    Case("PrescribedMotion", 1.0, _prescribed_motion),
 ]
 
 

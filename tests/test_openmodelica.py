@@ -50,19 +50,7 @@ def test_fmu_matches_closed_form(om_fmu: Path, fmi_type: str) -> None:
     assert np.max(np.abs(w - exact)) <= 1e-6 * np.max(np.abs(exact))
 
 
-@needs_omc
-def test_simulate_matches_closed_form() -> None:
-    r = openmodelica.simulate(MODEL)
-    exact = TAU / J * r.time
-    assert r.route == "openmodelica" and r.time[-1] == pytest.approx(2.0)
-    assert np.max(np.abs(r["inertia.w"] - exact)) <= 1e-6 * np.max(np.abs(exact))
-
-
-@needs_omc
-def test_simulate_with_parameter_override() -> None:
-    r = openmodelica.simulate(MODEL, params={"J": 4.0, "tau": 2.0})
-    exact = 2.0 / 4.0 * r.time
-    assert np.max(np.abs(r["inertia.w"] - exact)) <= 1e-6 * np.max(np.abs(exact))
+# Simulation through omc is checked against the closed forms in test_verification.py.
 
 
 def test_availability_is_explained() -> None:

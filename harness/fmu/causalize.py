@@ -170,24 +170,30 @@ def _linear_coefficients_with_parameters(expr: ca.MX, syms: list[ca.MX], params:
     return [float(v) for v in ca.evalf(jac).full().ravel()], rest
 
 
-def eliminate_alias_states(flat: FlatModel) -> dict[str, ca.MX]:
-    """Use linear state-state equations to eliminate states; return {eliminated state: expression}.
+def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = None) -> dict[str, ca.MX]:
+    """Index reduction of constraints between states; return {eliminated state: expression}.
 
-    ``sum(c_i*x_i) + p = 0`` with constant ``c_i`` and a parameter expression
-    ``p`` (a connection of two states, or a relative coordinate such as a
-    spring's ``phi_rel = phi_b - phi_a`` that Rumoca also makes a state) is
-    solved for one of its states, preferring one without a fixed start value,
-    and differentiated for its derivative.  This is the index reduction of
-    linear constraints; a nonlinear constraint between states is refused.
+    ``earlier`` aliases (of algebraics, which may refer to the derivative of a
+    state eliminated here) are rewritten in place.
+
+    An equation without unknowns (no derivative, no algebraic) constrains the
+    states: Rumoca makes a variable a state whenever ``der()`` is applied to
+    it, so a frame whose position follows a body (``frame.x = body.x +
+    R(phi)*r``), a prescribed carrier (``carrier.x = f(time)``) or a relative
+    coordinate (``phi_rel = phi_b - phi_a``) each add one.  The constraint is
+    solved for a state it contains linearly with a constant coefficient,
+    preferring one without a fixed start value; that state becomes an alias
+    and its derivative the total time derivative of the alias expression
+    (chain rule over the remaining states, plus the partial derivative in
+    time).  A constraint that is nonlinear in every one of its states is
+    refused.
     """
     model = flat.name
-    params = _parameter_names(flat)
     unknown_syms = [flat.derivatives[n] for n in flat.derivatives] + [
         s.symbol for s in flat.of_role("algebraic") if s.symbol is not None]
     unknown_vec = ca.vertcat(*unknown_syms) if unknown_syms else ca.MX()
     syms: list[ca.MX] = []
     vals: list[ca.MX] = []
-    aliases: dict[str, ca.MX] = {}
     keep_eqs: list[ca.MX] = []
     keep_origin: list[str] = []
     for eq, origin in zip(flat.equations, flat.equation_origin):
@@ -203,19 +209,22 @@ def eliminate_alias_states(flat: FlatModel) -> dict[str, ca.MX]:
             raise UnsupportedConstructError(
                 model, f"{origin} relates only parameters once connected states are merged "
                 "(a redundant or contradictory equation)", [str(v) for v in ca.symvar(eq)])
-        coeff = _linear_coefficients_with_parameters(eq, [x.symbol for x in states], params)
-        if coeff is None:
+        candidates = []
+        for i, st in enumerate(states):
+            coef = ca.jacobian(eq, st.symbol)
+            if not ca.symvar(coef) and float(ca.evalf(coef)) != 0.0:
+                candidates.append((st.fixed, -i, st, float(ca.evalf(coef))))
+        if not candidates:
             raise UnsupportedConstructError(
-                model, f"{origin} is a nonlinear constraint between the states (a DAE of index above one, "
-                "which needs index reduction: declare fewer states, e.g. give a joint's relative "
-                "coordinates no der())", [x.name for x in states])
-        c, c0 = coeff
-        order = sorted(range(len(states)), key=lambda i: (states[i].fixed, -i))
-        drop_index = order[0]
-        drop = states[drop_index]
-        cd = c[drop_index]
-        expr = -(sum(c[i] * states[i].symbol for i in range(len(states)) if i != drop_index) + c0) / cd
-        dexpr = -sum(c[i] * flat.derivatives[states[i].name] for i in range(len(states)) if i != drop_index) / cd
+                model, f"{origin} is a constraint between states that is nonlinear in each of them (a DAE of "
+                "index above one that needs a full index reduction: declare fewer states)", [x.name for x in states])
+        _, _, drop, coef = min(candidates, key=lambda c: (c[0], c[1]))
+        expr = -ca.substitute(eq, drop.symbol, ca.MX(0.0)) / coef
+        others = [x for x in states if x is not drop]
+        dexpr = ca.jacobian(expr, flat.time) if ca.depends_on(expr, flat.time) else ca.MX(0.0)
+        if others:
+            dexpr = dexpr + ca.mtimes(ca.jacobian(expr, ca.vertcat(*[x.symbol for x in others])),
+                                      ca.vertcat(*[flat.derivatives[x.name] for x in others]))
         if any(r.state == drop.name for r in flat.reinits):
             raise UnsupportedConstructError(model, f"reinit of the state {drop.name}, which {origin} makes "
                                             "an alias of other states", [drop.name])
@@ -226,15 +235,17 @@ def eliminate_alias_states(flat: FlatModel) -> dict[str, ca.MX]:
         drop.role = "alias"
     flat.equations, flat.equation_origin = keep_eqs, keep_origin
     _substitute_all(flat, syms, vals)
-    for sym, val in zip(syms[0::2], vals[0::2]):
-        aliases[str(sym)] = val
-    return aliases
+    if earlier and syms:
+        names = list(earlier)
+        rewritten = ca.substitute([earlier[n] for n in names], syms, vals)
+        earlier.update(zip(names, rewritten))
+    return {str(sym): val for sym, val in zip(syms[0::2], vals[0::2])}
 
 
 def causalize(flat: FlatModel) -> ExplicitModel:
     model = flat.name
     aliases = eliminate_alias_algebraics(flat)
-    aliases.update(eliminate_alias_states(flat))
+    aliases.update(eliminate_alias_states(flat, aliases))
     states = flat.of_role("state")
     unknown_names = [f"der({s.name})" for s in states] + [s.name for s in flat.of_role("algebraic")]
     unknown_syms = [flat.derivatives[s.name] for s in states] + [s.symbol for s in flat.of_role("algebraic")]

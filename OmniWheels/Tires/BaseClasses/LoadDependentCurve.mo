@@ -22,6 +22,8 @@ model LoadDependentCurve
 protected
   constant Real xiShapeMin(unit="1") = 1e-6
     "Relative load below which sRef is evaluated at this load: FM/dF0 is 0/0 at Fz = 0, the force is zero anyway";
+  final parameter Units.Force FzNomSafe = if FzNom > 0 then FzNom else 1
+    "FzNom where it is valid: an invalid FzNom is then reported by its assert, not by a division by zero";
   Units.Force FzPos "Load, not negative";
   Units.Force FzShape "Load at which the shape ratio sRef is evaluated";
 
@@ -42,14 +44,14 @@ equation
     + name + "2Nom.sS - " + name + "2Nom.sM < 2*(" + name + "Nom.sS - " + name + "Nom.sM)");
 
   FzPos = noEvent(max(Fz, 0));
-  FzShape = noEvent(max(Fz, xiShapeMin*FzNom));
-  dF0 = OmniWheels.Tires.Functions.loadDependency(FzPos, FzNom, atNom.dF0, atTwiceNom.dF0);
-  FM = OmniWheels.Tires.Functions.loadDependency(FzPos, FzNom, atNom.FM, atTwiceNom.FM);
-  FS = OmniWheels.Tires.Functions.loadDependency(FzPos, FzNom, atNom.FS, atTwiceNom.FS);
-  sM = OmniWheels.Tires.Functions.linearLoadDependency(FzPos, FzNom, atNom.sM, atTwiceNom.sM);
-  sS = OmniWheels.Tires.Functions.linearLoadDependency(FzPos, FzNom, atNom.sS, atTwiceNom.sS);
-  sRef = OmniWheels.Tires.Functions.loadDependency(FzShape, FzNom, atNom.FM, atTwiceNom.FM)
-    /OmniWheels.Tires.Functions.loadDependency(FzShape, FzNom, atNom.dF0, atTwiceNom.dF0);
+  FzShape = noEvent(max(Fz, xiShapeMin*FzNomSafe));
+  dF0 = OmniWheels.Tires.Functions.loadDependency(FzPos, FzNomSafe, atNom.dF0, atTwiceNom.dF0);
+  FM = OmniWheels.Tires.Functions.loadDependency(FzPos, FzNomSafe, atNom.FM, atTwiceNom.FM);
+  FS = OmniWheels.Tires.Functions.loadDependency(FzPos, FzNomSafe, atNom.FS, atTwiceNom.FS);
+  sM = OmniWheels.Tires.Functions.linearLoadDependency(FzPos, FzNomSafe, atNom.sM, atTwiceNom.sM);
+  sS = OmniWheels.Tires.Functions.linearLoadDependency(FzPos, FzNomSafe, atNom.sS, atTwiceNom.sS);
+  sRef = OmniWheels.Tires.Functions.loadDependency(FzShape, FzNomSafe, atNom.FM, atTwiceNom.FM)
+    /OmniWheels.Tires.Functions.loadDependency(FzShape, FzNomSafe, atNom.dF0, atTwiceNom.dF0);
 
   annotation (
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
