@@ -292,7 +292,11 @@ class _Translator:
             node = attrs.get("start")
         value: Value = self.eval(node, {}) if node is not None else 0.0
         real = self.scalar_type(var) == "real"
-        structural = bool(attrs.get("evaluable")) or not real or var["role"] == "constant" or not attrs.get("is_tunable", True)
+        # Integer/Boolean parameters and constants fix the structure and are folded
+        # to numbers; a Real parameter Rumoca calls non-tunable (final, or bound to
+        # an expression) is folded when it is a number and kept as an expression
+        # of the tunable parameters otherwise.
+        structural = bool(attrs.get("evaluable")) and _is_num(value) or not real or var["role"] == "constant"
         result: Value
         if shape:
             arr = value if isinstance(value, np.ndarray) else np.full(shape, value, dtype=object)
