@@ -170,6 +170,13 @@ def _linear_coefficients_with_parameters(expr: ca.MX, syms: list[ca.MX], params:
     return [float(v) for v in ca.evalf(jac).full().ravel()], rest
 
 
+def _resolve(expr: ca.MX, syms: list[ca.MX], vals: list[ca.MX], dropped: set[str]) -> ca.MX:
+    """Substitute eliminated states into one expression until none is left."""
+    while dropped and any(str(v) in dropped for v in ca.symvar(expr)):
+        expr = ca.substitute([expr], syms, vals)[0]
+    return expr
+
+
 def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = None) -> dict[str, ca.MX]:
     """Index reduction of constraints between states; return {eliminated state: expression}.
 
@@ -194,6 +201,7 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
     unknown_vec = ca.vertcat(*unknown_syms) if unknown_syms else ca.MX()
     syms: list[ca.MX] = []
     vals: list[ca.MX] = []
+    dropped: set[str] = set()
     keep_eqs: list[ca.MX] = []
     keep_origin: list[str] = []
     for eq, origin in zip(flat.equations, flat.equation_origin):
@@ -201,8 +209,7 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
             keep_eqs.append(eq)
             keep_origin.append(origin)
             continue
-        if syms:
-            eq = ca.substitute(eq, ca.vertcat(*syms), ca.vertcat(*vals))
+        eq = _resolve(eq, syms, vals, dropped)
         states = [flat.scalars[str(v)] for v in ca.symvar(eq)
                   if str(v) in flat.scalars and flat.scalars[str(v)].role == "state"]
         if not states:
@@ -229,10 +236,14 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
             raise UnsupportedConstructError(model, f"reinit of the state {drop.name}, which {origin} makes "
                                             "an alias of other states", [drop.name])
         drop_der = flat.derivatives.pop(drop.name)
-        vals = [ca.substitute(v, ca.vertcat(drop.symbol, drop_der), ca.vertcat(expr, dexpr)) for v in vals]
         syms += [drop.symbol, drop_der]
         vals += [expr, dexpr]
+        dropped |= {drop.name, str(drop_der)}
         drop.role = "alias"
+    # Earlier alias expressions may name states eliminated later: resolve the
+    # chains by repeated substitution (their depth, not their number, of passes).
+    while syms and ca.depends_on(ca.vertcat(*vals), ca.vertcat(*syms)):
+        vals = ca.substitute(vals, syms, vals)
     flat.equations, flat.equation_origin = keep_eqs, keep_origin
     _substitute_all(flat, syms, vals)
     if earlier and syms:

@@ -109,43 +109,46 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
     for s in flat.of_role("algebraic", "alias", "dependent"):
         dae.add(s.name, "output", "continuous", s.symbol, meta(s))
 
-    der_syms: list[ca.MX] = []
-    der_vals: list[ca.MX] = []
-
-    def resolve(expr: ca.MX) -> ca.MX:
-        if not der_syms:
-            return expr
-        return ca.substitute(expr, ca.vertcat(*der_syms), ca.vertcat(*der_vals))
+    # Our derivative symbols become DaeBuilder's der(x), all in one substitution.
+    der_syms = [flat.derivatives[st.name] for st in em.states]
+    der_vals = [dae.der(st.symbol) for st in em.states]
+    assert_args = [(k, j, arg) for k, a in enumerate(flat.assertions) for j, arg in enumerate(a.arguments)]
+    exprs = ([e for _, e in em.assignments] + list(em.aliases.values())
+             + [z.expression for z in flat.zero_crossings]
+             + [r.condition for r in flat.reinits] + [r.value for r in flat.reinits]
+             + [a.violated for a in flat.assertions] + [arg for _, _, arg in assert_args]
+             + [res for _, res in em.nonlinear_residuals])
+    if der_syms and exprs:
+        exprs = ca.substitute(exprs, der_syms, der_vals)
+    resolved = iter(exprs)
 
     for s in flat.of_role("dependent"):
         dae.eq(s.symbol, s.start_expr)
-    for name, expr in em.assignments:
-        if name.startswith("der("):
-            state = flat.scalars[name[4:-1]]
-            dae.eq(dae.der(state.symbol), resolve(expr))
-            der_syms.append(flat.derivatives[state.name])
-            der_vals.append(dae.der(state.symbol))
-        else:
-            dae.eq(flat.scalars[name].symbol, resolve(expr))
-    for name, expr in em.aliases.items():
-        dae.eq(flat.scalars[name].symbol, resolve(expr))
-
-    for z in flat.zero_crossings:
-        dae.when(resolve(z.expression) < 0, [])
-    for r in flat.reinits:
-        dae.when(resolve(r.condition) < 0, [dae.reinit(r.state, resolve(r.value))])
+    for name, _ in em.assignments:
+        target = dae.der(flat.scalars[name[4:-1]].symbol) if name.startswith("der(") else flat.scalars[name].symbol
+        dae.eq(target, next(resolved))
+    for name in em.aliases:
+        dae.eq(flat.scalars[name].symbol, next(resolved))
+    for _ in flat.zero_crossings:
+        dae.when(next(resolved) < 0, [])
+    conditions = [next(resolved) for _ in flat.reinits]
+    values = [next(resolved) for _ in flat.reinits]
+    for r, cond, value in zip(flat.reinits, conditions, values):
+        dae.when(cond < 0, [dae.reinit(r.state, value)])
 
     messages = []
+    violated = [next(resolved) for _ in flat.assertions]
+    arguments = {(k, j): next(resolved) for k, j, _ in assert_args}
     for k, a in enumerate(flat.assertions):
         sym = dae.add(f"__assert_{k}", "output", "continuous", {"description": a.message[:200]})
-        dae.eq(sym, resolve(a.violated))
-        for j, arg in enumerate(a.arguments):
-            dae.eq(dae.add(f"__assert_{k}_{j}", "output", "continuous", {}), resolve(arg))
+        dae.eq(sym, violated[k])
+        for j in range(len(a.arguments)):
+            dae.eq(dae.add(f"__assert_{k}_{j}", "output", "continuous", {}), arguments[(k, j)])
         messages.append({"message": a.message, "arguments": len(a.arguments)})
     residual_names = []
-    for k, (names, res) in enumerate(em.nonlinear_residuals):
+    for k, (names, _) in enumerate(em.nonlinear_residuals):
         sym = dae.add(f"__residual_{k}", "output", "continuous", {"description": f"Newton residual of {names}"})
-        dae.eq(sym, resolve(res))
+        dae.eq(sym, next(resolved))
         residual_names.append(names)
 
     params = flat.of_role("parameter")
@@ -230,7 +233,7 @@ def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) 
     try:
         os.chdir(workdir)
         try:
-            files = dae.export_fmu({"no_warning": True})
+            files = dae.export_fmu({"no_warning": True, "with_serialization": False})
         except RuntimeError as error:
             raise UnsupportedConstructError(model, f"CasADi could not export the equations: {error}") from None
         compile_opts: dict[str, object] = {"include_dirs": [include]}
