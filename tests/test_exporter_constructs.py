@@ -157,6 +157,18 @@ package Constructs
     carrier = sin(2*time);
     v = der(carrier);
   end PrescribedMotion;
+  model SpeedDrivenInertia "an ideal speed source on an inertia: a DAE of index 2"
+    parameter Real J = 2;
+    Real phiDrive(start=0, fixed=true);
+    Real phi;
+    Real omega;
+    Real tau;
+  equation
+    der(phiDrive) = 3*time;
+    phi = phiDrive;
+    omega = der(phi);
+    J*der(omega) = tau;
+  end SpeedDrivenInertia;
   model NoEventSwitch
     Real x(start=1, fixed=true);
   equation
@@ -247,6 +259,13 @@ def _prescribed_motion(r, events, info) -> None:
     assert info.states == 0
 
 
+def _speed_driven(r, events, info) -> None:
+    np.testing.assert_allclose(r["omega"], 3 * r.time, atol=1e-12)
+    np.testing.assert_allclose(r["phi"], 1.5 * r.time**2, atol=1e-9)
+    np.testing.assert_allclose(r["tau"], 2 * 3, rtol=1e-12)  # J*d(omega)/dt
+    assert info.states == 1  # omega is no state of its own: it follows the drive
+
+
 def _no_event(r, events, info) -> None:
     t = r.time
     np.testing.assert_allclose(r["x"], np.where(t < 0.5, 1 - t, 0.5 - 2 * (t - 0.5)), atol=1e-6)
@@ -264,6 +283,7 @@ CASES = [
     Case("NoEventSwitch", 1.0, _no_event),
     Case("IndexReduction", 2.0, _index_reduction),
     Case("PrescribedMotion", 1.0, _prescribed_motion),
+    Case("SpeedDrivenInertia", 1.0, _speed_driven),
 ]
 
 

@@ -101,9 +101,10 @@ def table_at(Fz: float, nom: Table, twice: Table) -> Table:
     )
 
 
-def combined_force(sx: float, sy: float, Fz: float) -> tuple[float, float]:
+def combined_force(sx: float, sy: float, Fz: float, x_nom: Table = X_NOM,
+                   y_nom: Table = Y_NOM) -> tuple[float, float]:
     """TMeasy generalised slip; FM and FS as the friction-ellipse radius in the slip direction."""
-    X, Y = table_at(Fz, X_NOM, X_2NOM), table_at(Fz, Y_NOM, Y_2NOM)
+    X, Y = table_at(Fz, x_nom, X_2NOM), table_at(Fz, y_nom, Y_2NOM)
     rx, ry = X.FM / X.dF0, Y.FM / Y.dF0
     hx = X.sM / (X.sM + Y.sM) + rx / (rx + ry)
     hy = Y.sM / (X.sM + Y.sM) + ry / (rx + ry)
@@ -467,75 +468,129 @@ def test_fmu_route_steady_state() -> None:
 
 
 # --- bad input: each assert stops the simulation with the parameter and its range -------------
-#
-# Each case is a model that modifies the rig's tire data the way a user would,
-# ``extends TireOnRig(data(xNom(dF0=0)))``, written into a copy of the library:
-# overriding the record field through the routes' run-time parameters does not
-# reach every nested use of it (see the module docstring of the lead's report).
 
 BAD = {
-    "dF0_zero": ("xNom(dF0=0)", "data.xNom.dF0 = 0 N is invalid: the initial slope dF0 must be > 0"),
-    "dF0_negative_y2": ("y2Nom(dF0=-1)", "data.y2Nom.dF0 = -1 N is invalid: the initial slope dF0 must be > 0"),
-    "FM_zero": ("xNom(FM=0)", "data.xNom.FM = 0 N is invalid: the maximum force FM must be > 0"),
-    "FM_negative_y": ("yNom(FM=-5)", "data.yNom.FM = -5 N is invalid: the maximum force FM must be > 0"),
-    "FS_negative": ("x2Nom(FS=-1)", "data.x2Nom.FS = -1 N is invalid: the sliding force FS must be >= 0"),
-    "FS_above_FM": ("yNom(FS=3000)", "data.yNom.FS = 3000 N is invalid: the sliding force FS must be <= FM (2750 N)"),
-    "sM_zero": ("xNom(sM=0)", "data.xNom.sM = 0 is invalid: the slip at maximum force sM must be > 0"),
-    "sM_negative_y": ("yNom(sM=-0.1)", "data.yNom.sM = -0.1 is invalid: the slip at maximum force sM must be > 0"),
-    "sS_equal_sM": ("xNom(sS=0.15)", "data.xNom.sS = 0.15 is invalid: the sliding slip sS must be > sM (0.15)"),
-    "sS_below_sM": ("y2Nom(sS=0.1)", "data.y2Nom.sS = 0.1 is invalid: the sliding slip sS must be > sM (0.23)"),
-    "cx_negative": ("cx=-1", "data.cx/data.dx: the stiffness c = -1 N/m is invalid: it must be >= 0"),
-    "dx_negative": ("dx=-1", "data.cx/data.dx: the damping d = -1 N.s/m is invalid: it must be >= 0"),
-    "cy_negative": ("cy=-1", "data.cy/data.dy: the stiffness c = -1 N/m is invalid: it must be >= 0"),
-    "dy_negative": ("dy=-1", "data.cy/data.dy: the damping d = -1 N.s/m is invalid: it must be >= 0"),
-    "cz_negative": ("cz=-1", "data.cz/data.dz: the vertical stiffness c = -1 N/m is invalid: it must be >= 0"),
-    "dz_negative": ("dz=-1", "data.cz/data.dz: the vertical damping d = -1 N.s/m is invalid: it must be >= 0"),
-    "FzNom_zero": ("FzNom=0", "FzNom = 0 N is invalid: the nominal load FzNom must be > 0"),
-    "FzNom_negative": ("FzNom=-3000", "FzNom = -3000 N is invalid: the nominal load FzNom must be > 0"),
+    "dF0_zero": ("xNom.dF0", 0.0, "data.xNom.dF0 = 0 N is invalid: the initial slope dF0 must be > 0"),
+    "dF0_negative_y2": ("y2Nom.dF0", -1.0, "data.y2Nom.dF0 = -1 N is invalid: the initial slope dF0 must be > 0"),
+    "FM_zero": ("xNom.FM", 0.0, "data.xNom.FM = 0 N is invalid: the maximum force FM must be > 0"),
+    "FM_negative_y": ("yNom.FM", -5.0, "data.yNom.FM = -5 N is invalid: the maximum force FM must be > 0"),
+    "FS_negative": ("x2Nom.FS", -1.0, "data.x2Nom.FS = -1 N is invalid: the sliding force FS must be >= 0"),
+    "FS_above_FM": ("yNom.FS", 3000.0, "data.yNom.FS = 3000 N is invalid: the sliding force FS must be <= FM (2750 N)"),
+    "sM_zero": ("xNom.sM", 0.0, "data.xNom.sM = 0 is invalid: the slip at maximum force sM must be > 0"),
+    "sM_negative_y": ("yNom.sM", -0.1, "data.yNom.sM = -0.1 is invalid: the slip at maximum force sM must be > 0"),
+    "sS_equal_sM": ("xNom.sS", 0.15, "data.xNom.sS = 0.15 is invalid: the sliding slip sS must be > sM (0.15)"),
+    "sS_below_sM": ("y2Nom.sS", 0.1, "data.y2Nom.sS = 0.1 is invalid: the sliding slip sS must be > sM (0.23)"),
+    "cx_negative": ("cx", -1.0, "data.cx = -1 N/m is invalid: the tire stiffness must be >= 0"),
+    "dx_negative": ("dx", -1.0, "data.dx = -1 N.s/m is invalid: the tire damping must be >= 0"),
+    "cy_negative": ("cy", -1.0, "data.cy = -1 N/m is invalid: the tire stiffness must be >= 0"),
+    "dy_negative": ("dy", -1.0, "data.dy = -1 N.s/m is invalid: the tire damping must be >= 0"),
+    "cz_negative": ("cz", -1.0, "data.cz = -1 N/m is invalid: the vertical contact stiffness must be >= 0"),
+    "dz_negative": ("dz", -1.0, "data.dz = -1 N.s/m is invalid: the vertical contact damping must be >= 0"),
+    "FzNom_zero": ("FzNom", 0.0, "FzNom = 0 N is invalid: the nominal load FzNom must be > 0"),
+    "FzNom_negative": ("FzNom", -3000.0, "FzNom = -3000 N is invalid: the nominal load FzNom must be > 0"),
+    "R0_zero": ("R0", 0.0, "data.R0 = 0 m is invalid: the unloaded radius R0 must be > 0"),
+    "vNum_zero": ("vNum", 0.0, "data.vNum = 0 m/s is invalid: the slip regularisation v_num must be > 0"),
+    "sM_zero_load": ("x2Nom.sM", 0.3, "data.x2Nom.sM = 0.3 is invalid: it must be < 2*data.xNom.sM (0.3) "
+                     "so that sM stays > 0 at zero load"),
+    "sS_zero_load": ("y2Nom.sS", 1.1, "data.y2Nom.sS = 1.1 is invalid: sS must stay > sM at zero load"),
 }
 BAD_IDS = list(BAD)
-BAD_FMU = ["dF0_zero", "FS_above_FM", "dy_negative", "FzNom_zero"]
-
-
-def bad_model(case: str) -> str:
-    return f"OmniWheels.Tires.Examples.Bad_{case}"
-
-
-@pytest.fixture(scope="session")
-def bad_library(tmp_path_factory):
-    """A copy of the library with one rig variant per bad-input case."""
-    from harness import library
-
-    root = tmp_path_factory.mktemp("bad_input") / "OmniWheels"
-    shutil.copytree(library.LIBRARY_ROOT, root)
-    examples = root / "Tires" / "Examples"
-    for case, (modifier, _) in BAD.items():
-        (examples / f"Bad_{case}.mo").write_text(
-            "within OmniWheels.Tires.Examples;\n"
-            f'model Bad_{case} "Rig with invalid tire data: {case}"\n'
-            f"  extends OmniWheels.Tires.Examples.TireOnRig(data({modifier}));\n"
-            "  annotation (experiment(StopTime=0.1));\n"
-            f"end Bad_{case};\n",
-            encoding="utf-8",
-        )
-    with (examples / "package.order").open("a", encoding="utf-8") as order:
-        order.writelines(f"Bad_{case}\n" for case in BAD)
-    return root / "package.mo"
+BAD_FMU = ["dF0_zero", "FS_above_FM", "sS_below_sM", "dy_negative", "cz_negative", "FzNom_zero"]
 
 
 @pytest.mark.parametrize("case", BAD_IDS, ids=BAD_IDS)
-def test_bad_input_stops_with_message(case: str, bad_library) -> None:
-    _, message = BAD[case]
+def test_bad_input_stops_with_message(case: str) -> None:
+    name, value, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        native.simulate(bad_model(case), library_file=bad_library)
+        native.simulate(RIG, stop_time=0.1, params={f"tire.data.{name}": value})
     assert "assert failed at t=0" in str(info.value)
     assert message in str(info.value)
 
 
 @pytest.mark.parametrize("case", BAD_FMU, ids=BAD_FMU)
-def test_bad_input_stops_fmu_route(case: str, bad_library) -> None:
-    _, message = BAD[case]
+def test_bad_input_stops_fmu_route(case: str) -> None:
+    name, value, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        simulate_model(bad_model(case), library_file=bad_library)
+        simulate_model(RIG, stop_time=0.1, params={f"tire.data.{name}": value})
     assert "assertion failed at t = 0" in str(info.value)
     assert message in str(info.value)
+
+
+SOURCE_MODIFIED = {"FS_above_FM": "yNom(FS=3000)", "FzNom_negative": "FzNom=-3000", "dx_negative": "dx=-1"}
+
+
+@pytest.fixture(scope="session")
+def modified_library(tmp_path_factory):
+    """A copy of the library with rig variants whose tire data is modified in Modelica source."""
+    from harness import library
+
+    root = tmp_path_factory.mktemp("bad_input") / "OmniWheels"
+    shutil.copytree(library.LIBRARY_ROOT, root)
+    examples = root / "Tires" / "Examples"
+    for case, modifier in SOURCE_MODIFIED.items():
+        (examples / f"Bad_{case}.mo").write_text(
+            "within OmniWheels.Tires.Examples;\n"
+            f'model Bad_{case} "Rig with invalid tire data"\n'
+            f"  extends OmniWheels.Tires.Examples.TireOnRig(tire(data({modifier})));\n"
+            f"end Bad_{case};\n",
+            encoding="utf-8",
+        )
+    (examples / "ModifiedData.mo").write_text(
+        "within OmniWheels.Tires.Examples;\n"
+        'model ModifiedData "Rig with other, valid tire data"\n'
+        "  extends OmniWheels.Tires.Examples.TireOnRig(sx0=0.12, sxRate=0, sy0=0.1,\n"
+        "    tire(data(xNom(dF0=45000, FM=2500, FS=2400), yNom(sM=0.25), cx=8e4)));\n"
+        "end ModifiedData;\n",
+        encoding="utf-8",
+    )
+    (examples / "LinearTire.mo").write_text(
+        "within OmniWheels.Tires.Examples;\n"
+        'model LinearTire "Another tire behind PartialTire: force linear in slip and load"\n'
+        "  extends OmniWheels.Tires.BaseClasses.PartialContactTire;\n"
+        "equation\n"
+        "  fx = -data.xNom.dF0*fz/data.FzNom*vSx/vRef;\n"
+        "  fy = -data.yNom.dF0*fz/data.FzNom*vSy/vRef;\n"
+        "end LinearTire;\n",
+        encoding="utf-8",
+    )
+    (examples / "RigWithLinearTire.mo").write_text(
+        "within OmniWheels.Tires.Examples;\n"
+        'model RigWithLinearTire "The rig with its tire replaced"\n'
+        "  OmniWheels.Tires.Examples.TireOnRig rig(sx0=0.04, sxRate=0, sy0=-0.03, Fz0=2000,\n"
+        "    redeclare OmniWheels.Tires.Examples.LinearTire tire);\n"
+        "end RigWithLinearTire;\n",
+        encoding="utf-8",
+    )
+    with (examples / "package.order").open("a", encoding="utf-8") as order:
+        order.writelines(f"Bad_{case}\n" for case in SOURCE_MODIFIED)
+        order.write("ModifiedData\nLinearTire\nRigWithLinearTire\n")
+    return root / "package.mo"
+
+
+@pytest.mark.parametrize("case", list(SOURCE_MODIFIED), ids=list(SOURCE_MODIFIED))
+def test_bad_input_in_source_stops_with_message(case: str, modified_library) -> None:
+    with pytest.raises(SimulationError) as info:
+        native.simulate(f"{PKG}.Bad_{case}", stop_time=0.1, library_file=modified_library)
+    assert BAD[case][2] in str(info.value)
+
+
+def test_data_modified_in_source_reaches_the_tire(modified_library) -> None:
+    """tire(data(xNom(...), yNom(...))) changes the curves as the closed form predicts."""
+    r = native.simulate(f"{PKG}.ModifiedData", stop_time=1.5, interval=0.01, tolerance=1e-8,
+                        library_file=modified_library)
+    x_nom = Table(45000.0, 0.15, 2500.0, 0.4, 2400.0)
+    y_nom = Table(40000.0, 0.25, 2750.0, 0.6, 2500.0)
+    ex, ey = combined_force(0.12, 0.1, 3000.0, x_nom, y_nom)
+    assert abs(ex - combined_force(0.12, 0.1, 3000.0)[0]) > 0.02 * abs(ex)  # the change matters
+    assert final(r, "tire.fx") == pytest.approx(ex, rel=5e-3)
+    assert final(r, "tire.fy") == pytest.approx(ey, rel=5e-3)
+    assert final(r, "tire.deflectionX.e") == pytest.approx(ex / 8e4, rel=5e-3)
+
+
+def test_tire_is_replaceable(modified_library) -> None:
+    """Another PartialTire redeclared into the rig is used (linear law: dF0*s*Fz/FzNom)."""
+    r = native.simulate(f"{PKG}.RigWithLinearTire", stop_time=0.5, interval=0.01, tolerance=1e-8,
+                        library_file=modified_library)
+    assert final(r, "rig.tire.fx") == pytest.approx(X_NOM.dF0 * 0.04 * 2000.0 / FZ_NOM, rel=1e-9)
+    assert final(r, "rig.tire.fy") == pytest.approx(Y_NOM.dF0 * -0.03 * 2000.0 / FZ_NOM, rel=1e-9)
+    assert final(r, "rig.tire.fz") == pytest.approx(2000.0, rel=1e-9)

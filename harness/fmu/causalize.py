@@ -253,31 +253,113 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
     return {str(sym): val for sym, val in zip(syms[0::2], vals[0::2])}
 
 
+def _unknown_vector(flat: FlatModel) -> ca.MX:
+    syms = [flat.derivatives[n] for n in flat.derivatives] + [s.symbol for s in flat.of_role("algebraic")]
+    return ca.vertcat(*syms) if syms else ca.MX()
+
+
+def _has_constraint(flat: FlatModel) -> bool:
+    unknowns = _unknown_vector(flat)
+    return any(not ca.depends_on(eq, unknowns) for eq in flat.equations) if unknowns.numel() else bool(flat.equations)
+
+
+def substitute_explicit_derivatives(flat: FlatModel) -> None:
+    """Use ``der(x) = f(states, parameters, time)`` to replace ``der(x)`` in the other equations.
+
+    This changes nothing in the equations' meaning, but it turns an equation
+    such as ``omega = der(phi)`` of a hub driven by an ideal speed source
+    (``der(phi) = w_ref(time)``) into the constraint ``omega = w_ref(time)``,
+    which :func:`eliminate_alias_states` then reduces: the classic index-2
+    case of a prescribed speed on an inertia, without a full Pantelides pass.
+    """
+    unknowns = _unknown_vector(flat)
+    der_names = {str(d): name for name, d in flat.derivatives.items()}
+    syms: list[ca.MX] = []
+    vals: list[ca.MX] = []
+    definitions: set[int] = set()
+    for k, eq in enumerate(flat.equations):
+        ders = [v for v in ca.symvar(eq) if str(v) in der_names]
+        if len(ders) != 1 or any(str(v) in flat.scalars and flat.scalars[str(v)].role == "algebraic"
+                                 for v in ca.symvar(eq)):
+            continue
+        d = ders[0]
+        if any(ca.is_equal(d, x) for x in syms):
+            continue
+        coef = ca.jacobian(eq, d)
+        if ca.symvar(coef) or float(ca.evalf(coef)) == 0.0:
+            continue
+        value = -ca.substitute(eq, d, ca.MX(0.0)) / float(ca.evalf(coef))
+        if unknowns.numel() and ca.depends_on(value, unknowns):
+            continue
+        syms.append(d)
+        vals.append(value)
+        definitions.add(k)
+    if not syms:
+        return
+    others = [k for k in range(len(flat.equations)) if k not in definitions]
+    if not others:
+        return
+    rewritten = ca.substitute([flat.equations[k] for k in others], syms, vals)
+    for k, eq in zip(others, rewritten):
+        flat.equations[k] = eq
+
+
+def _unknowns(flat: FlatModel) -> tuple[list[Scalar], list[str], list[ca.MX]]:
+    states = flat.of_role("state")
+    names = [f"der({s.name})" for s in states] + [s.name for s in flat.of_role("algebraic")]
+    syms = [flat.derivatives[s.name] for s in states] + [s.symbol for s in flat.of_role("algebraic")]
+    return states, names, syms
+
+
+def _singularity(flat: FlatModel) -> UnsupportedConstructError | None:
+    """Why the equations cannot be matched to the unknowns, or None when they can."""
+    _, names, syms = _unknowns(flat)
+    if len(flat.equations) != len(syms):
+        return UnsupportedConstructError(
+            flat.name, f"after alias elimination {len(flat.equations)} equations for {len(syms)} unknowns", names[:20])
+    if not syms:
+        return None
+    sp = ca.jacobian_sparsity(ca.vertcat(*flat.equations), ca.vertcat(*syms))
+    if ca.sprank(sp) == len(syms):
+        return None
+    # CasADi's Dulmage-Mendelsohn blocks: over-determined rows first (the
+    # unmatched ones in coarse_rows[0]:[1]), unmatched columns last.
+    _, rowperm, colperm, _, _, coarse_rows, coarse_cols = sp.btf()
+    free = [names[c] for c in colperm[coarse_cols[3]:coarse_cols[4]]]
+    extra = [flat.equation_origin[r] for r in rowperm[coarse_rows[0]:coarse_rows[1]]]
+    return UnsupportedConstructError(
+        flat.name, "the equations are structurally singular: no equation determines the variables listed, "
+        f"while {', '.join(extra[:5]) or 'other equations'} over-determine(s) the rest", free[:20])
+
+
+def _reduce_index(flat: FlatModel, aliases: dict[str, ca.MX]) -> None:
+    """Alternate derivative substitution and constraint elimination until nothing changes."""
+    while True:
+        before = len(flat.of_role("state"))
+        substitute_explicit_derivatives(flat)
+        aliases.update(eliminate_alias_states(flat, aliases))
+        if not _has_constraint(flat) and len(flat.of_role("state")) == before:
+            return
+
+
 def causalize(flat: FlatModel) -> ExplicitModel:
-    model = flat.name
     aliases = eliminate_alias_algebraics(flat)
     aliases.update(eliminate_alias_states(flat, aliases))
-    states = flat.of_role("state")
-    unknown_names = [f"der({s.name})" for s in states] + [s.name for s in flat.of_role("algebraic")]
-    unknown_syms = [flat.derivatives[s.name] for s in states] + [s.symbol for s in flat.of_role("algebraic")]
-    n_eq, n_unk = len(flat.equations), len(unknown_syms)
-    if n_eq != n_unk:
-        raise UnsupportedConstructError(
-            model, f"after alias elimination {n_eq} equations for {n_unk} unknowns", unknown_names[:20])
-    if n_unk == 0:
+    problem = _singularity(flat)
+    if problem is not None:
+        # A singular system may be one of higher index (a prescribed speed on
+        # an inertia); if reducing it does not help, the first diagnosis stands.
+        try:
+            _reduce_index(flat, aliases)
+        except UnsupportedConstructError:
+            raise problem from None
+        if _singularity(flat) is not None:
+            raise problem
+    states, unknown_names, unknown_syms = _unknowns(flat)
+    if not unknown_syms:
         return ExplicitModel(flat, states, [], aliases)
-    u = ca.vertcat(*unknown_syms)
-    r = ca.vertcat(*flat.equations)
-    sp = ca.jacobian_sparsity(r, u)
-    nb, rowperm, colperm, rowblock, colblock, coarse_rows, coarse_cols = sp.btf()
-    if ca.sprank(sp) < n_unk:
-        # CasADi's Dulmage-Mendelsohn blocks: over-determined rows first (the
-        # unmatched ones in coarse_rows[0]:[1]), unmatched columns last.
-        free = [unknown_names[c] for c in colperm[coarse_cols[3]:coarse_cols[4]]]
-        extra = [flat.equation_origin[r] for r in rowperm[coarse_rows[0]:coarse_rows[1]]]
-        raise UnsupportedConstructError(
-            model, "the equations are structurally singular: no equation determines the variables listed, "
-            f"while {', '.join(extra[:5]) or 'other equations'} over-determine(s) the rest", free[:20])
+    sp = ca.jacobian_sparsity(ca.vertcat(*flat.equations), ca.vertcat(*unknown_syms))
+    nb, rowperm, colperm, rowblock, colblock, _, _ = sp.btf()
     assignments: list[tuple[str, ca.MX]] = []
     blocks: list[Block] = []
     residuals: list[tuple[str, ca.MX]] = []

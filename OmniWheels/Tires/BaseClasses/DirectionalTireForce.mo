@@ -15,6 +15,8 @@ model DirectionalTireForce
   parameter Units.Velocity vNum = 0.01 "v_num of eq. (5) (> 0)"
     annotation (Dialog(group="Slip"));
   parameter String name = "data.x" "Name of the tables in messages";
+  parameter String cName = "c" "Name of c in messages";
+  parameter String dName = "d" "Name of d in messages";
 
   input Units.Force Fz "Vertical load (set by the enclosing model)";
   input Units.Velocity vSlip
@@ -26,7 +28,7 @@ model DirectionalTireForce
   OmniWheels.Tires.BaseClasses.LoadDependentCurve curve(
     FzNom=FzNom, atNom=atNom, atTwiceNom=atTwiceNom, name=name) "Curve at the load";
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflection(
-    c=c, d=d, name=name + ": c/d") "First-order dynamics";
+    c=c, d=d, cName=cName, dName=dName) "First-order dynamics";
 
 equation
   assert(vNum > 0, "vNum = " + String(vNum)

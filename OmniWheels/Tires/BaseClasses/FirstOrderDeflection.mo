@@ -4,8 +4,8 @@ model FirstOrderDeflection "First-order tire dynamics of eq. (2) in one directio
     annotation (Dialog(group="First-order dynamics"));
   parameter Units.TranslationalDampingConstant d "Tire damping in this direction (>= 0)"
     annotation (Dialog(group="First-order dynamics"));
-  parameter String name = "data.c/d"
-    "Names of c and d in messages, e.g. \"data.cx/data.dx\"";
+  parameter String cName = "c" "Name of c in messages, e.g. \"data.cx\"";
+  parameter String dName = "d" "Name of d in messages, e.g. \"data.dx\"";
 
   input Units.Velocity vSlip
     "Slip velocity of the contact point in this direction (set by the enclosing model)";
@@ -22,8 +22,8 @@ protected
     "Lower bound of k + d in the deflection rate: keeps it finite for d = 0 at lift-off (k = 0); below any real tire damping (about 1e3 N.s/m), so it is inactive for d >= 1 N.s/m";
 
 equation
-  assert(c >= 0, name + ": the stiffness c = " + String(c) + " N/m is invalid: it must be >= 0");
-  assert(d >= 0, name + ": the damping d = " + String(d) + " N.s/m is invalid: it must be >= 0");
+  assert(c >= 0, cName + " = " + String(c) + " N/m is invalid: the tire stiffness must be >= 0");
+  assert(d >= 0, dName + " = " + String(d) + " N.s/m is invalid: the tire damping must be >= 0");
   de = der(e);
   // The massless tread moves with vSlip + de over the ground; the ground force on
   // it, -k*(vSlip + de), balances the carcass force c*e + d*de (Rill).

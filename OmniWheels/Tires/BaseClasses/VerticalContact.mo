@@ -4,17 +4,18 @@ model VerticalContact "Normal force from penetration: spring and damper that nev
     annotation (Dialog(group="Vertical contact"));
   parameter Units.TranslationalDampingConstant d "Vertical damping (>= 0)"
     annotation (Dialog(group="Vertical contact"));
-  parameter String name = "data.cz/dz" "Names of c and d in messages";
+  parameter String cName = "c" "Name of c in messages, e.g. \"data.cz\"";
+  parameter String dName = "d" "Name of d in messages, e.g. \"data.dz\"";
 
   input Units.Length p "Penetration of the tire into the ground (> 0 in contact; set by the enclosing model)";
   input Units.Velocity pDot "Penetration rate (= der(p); set by the enclosing model)";
   Units.Force Fz "Normal force of the ground on the tire (>= 0, upwards)";
 
 equation
-  assert(c >= 0, name + ": the vertical stiffness c = " + String(c)
-    + " N/m is invalid: it must be >= 0");
-  assert(d >= 0, name + ": the vertical damping d = " + String(d)
-    + " N.s/m is invalid: it must be >= 0");
+  assert(c >= 0, cName + " = " + String(c)
+    + " N/m is invalid: the vertical contact stiffness must be >= 0");
+  assert(d >= 0, dName + " = " + String(d)
+    + " N.s/m is invalid: the vertical contact damping must be >= 0");
   // Touch-down and lift-off are physical events: plain if, no noEvent, so that
   // the solver locates them. The max() keeps the damper from pulling the tire
   // down while it springs back out of the ground.

@@ -20,8 +20,11 @@ a force along one axis only (the single-roller omni/Mecanum wheel of section
   <td>the normal force from penetration; never pulls, zero at lift-off</td></tr>
 <tr><td><a href=\"modelica://OmniWheels.Tires.BaseClasses.DirectionalTireForce\">DirectionalTireForce</a></td>
   <td>the complete force along one axis: slip of eqs. (5)/(6), curve at load, dynamics</td></tr>
+<tr><td><a href=\"modelica://OmniWheels.Tires.BaseClasses.PartialContactTire\">PartialContactTire</a></td>
+  <td>a tire with contact, rolling radius and slip velocities; the force law is
+  left to the extending class (a single-roller tire adds a DirectionalTireForce)</td></tr>
 <tr><td><a href=\"modelica://OmniWheels.Tires.BaseClasses.PartialRillTire\">PartialRillTire</a></td>
-  <td>a tire with contact, rolling radius, slip velocities and both curves; the
+  <td>PartialContactTire with slips, both curves and both deflections; the
   combination of the two directions is left to the extending class</td></tr>
 </table>
 <p>

@@ -25,15 +25,22 @@ model TireOnRig "Tire on a test rig with prescribed speed, spin and load: a long
   parameter Units.Velocity vLift = 0.05 "Rising speed of the wheel centre after tLift"
     annotation (Dialog(group="Load"));
 
-  parameter OmniWheels.Tires.Records.TireData data "Tire data (Table 1 and TireData defaults)"
-    annotation (Dialog(group="Tire"));
-
-  replaceable OmniWheels.Tires.TMeasyTire tire(data=data) constrainedby
+  // The tire data are modified on the tire (tire(data(...))), not passed in as a
+  // rig-level record: Rumoca 0.10.2 drops the field modifications of a record
+  // bound as a whole (tire(data=data)) in the nested tables. For the same tool,
+  // the roller's tables are bound field by field: it cannot flatten a whole
+  // record taken from inside the replaceable tire (atNom=tire.data.xNom).
+  replaceable OmniWheels.Tires.TMeasyTire tire constrainedby
     OmniWheels.Tires.Interfaces.PartialTire "Tire under test"
     annotation (choicesAllMatching=true, Placement(transformation(extent={{-20,-20},{20,20}})));
   OmniWheels.Tires.BaseClasses.DirectionalTireForce roller(
-    FzNom=data.FzNom, atNom=data.xNom, atTwiceNom=data.x2Nom,
-    c=data.cx, d=data.dx, vNum=data.vNum, name="data.x")
+    FzNom=tire.data.FzNom,
+    atNom(dF0=tire.data.xNom.dF0, sM=tire.data.xNom.sM, FM=tire.data.xNom.FM,
+      sS=tire.data.xNom.sS, FS=tire.data.xNom.FS),
+    atTwiceNom(dF0=tire.data.x2Nom.dF0, sM=tire.data.x2Nom.sM, FM=tire.data.x2Nom.FM,
+      sS=tire.data.x2Nom.sS, FS=tire.data.x2Nom.FS),
+    c=tire.data.cx, d=tire.data.dx, vNum=tire.data.vNum, name="tire.data.x",
+    cName="tire.data.cx", dName="tire.data.dx")
     "Force along We_x alone, as a single-roller wheel computes it, fed with the same kinematics and load"
     annotation (Placement(transformation(extent={{40,-20},{80,20}})));
 
@@ -47,10 +54,10 @@ equation
   sxSet = sx0 + sxRate*time + (if time >= tStep then sxStep else 0);
   sySet = sy0 + syRate*time + (if time >= tStep then syStep else 0);
   tire.omega = vRoll/tire.rD;
-  tire.vx = vRoll - sxSet*(abs(vRoll) + data.vNum);
-  tire.vy = -sySet*(abs(vRoll) + data.vNum);
+  tire.vx = vRoll - sxSet*(abs(vRoll) + tire.data.vNum);
+  tire.vy = -sySet*(abs(vRoll) + tire.data.vNum);
   // The static penetration Fz0/cz gives the load Fz0 while vz = 0.
-  hSet = data.R0 - Fz0/data.cz + (if time >= tLift then vLift*(time - tLift) else 0);
+  hSet = tire.data.R0 - Fz0/tire.data.cz + (if time >= tLift then vLift*(time - tLift) else 0);
   tire.h = hSet;
   tire.vz = if time >= tLift then vLift else 0;
 
@@ -76,8 +83,10 @@ The default sweeps the longitudinal slip from -0.6 to 0.6 in 12 s at
 3000 N and 5 m/s. Plot <code>tire.fx</code> over <code>sxSet</code>: it follows
 the longitudinal curve of Table 1 (maximum 3000 N at 0.15, sliding 2800 N
 beyond 0.4), lagging slightly behind it because of the first-order dynamics:
-at 0.1/s and a time constant of about 0.115 s the lag near zero slip is about
-0.0115 in slip, i.e. 575 N; for steady-state values hold the slip
+the force follows a ramp with a delay of about <code>k/c</code> = 0.1 s
+(<code>k</code> the secant stiffness of FirstOrderDeflection), i.e. 0.01 in
+slip at 0.1/s, and reads about -440 N instead of 0 at zero slip (t = 6 s);
+for steady-state values hold the slip
 (<code>sxRate = 0</code>). <code>roller.F</code> is the force of
 <a href=\"modelica://OmniWheels.Tires.BaseClasses.DirectionalTireForce\">DirectionalTireForce</a>
 with the same data and kinematics: equal to <code>tire.fx</code> as long as
@@ -89,7 +98,8 @@ The tire is <code>replaceable</code> (constrained by
 <a href=\"modelica://OmniWheels.Tires.Examples.TireLateralSlip\">TireLateralSlip</a>,
 <a href=\"modelica://OmniWheels.Tires.Examples.TireSlipStep\">TireSlipStep</a> and
 <a href=\"modelica://OmniWheels.Tires.Examples.TireLiftOff\">TireLiftOff</a> are this
-rig with other parameters. States: <code>tire.deflectionX.e</code>,
+rig with other parameters. Change the tire data on the tire, e.g.
+<code>TireOnRig(tire(data(xNom(FM=2500))))</code>. States: <code>tire.deflectionX.e</code>,
 <code>tire.deflectionY.e</code>, <code>roller.deflection.e</code>.
 </p>
 </html>"));

@@ -84,8 +84,9 @@ Consistency checks made by the tire models (with the parameter name in the
 message): every table has <code>dF0 &gt; 0</code>, <code>FM &gt; 0</code>,
 <code>sM &gt; 0</code>, <code>sS &gt; sM</code>, <code>0 &lt;= FS &lt;= FM</code>;
 <code>FzNom &gt; 0</code>; stiffnesses and dampings not negative; the slips
-extrapolated to zero load stay valid. With the default tables the quadratic
-eq. (3) stays increasing up to about 10*FzNom (FM) and 3.5*FzNom (dF0).
+extrapolated to zero load stay valid. With the default tables every
+quadratic of eq. (3) keeps rising up to at least 2.3*FzNom (the lateral
+<code>dF0</code>; the maximum forces up to 5*FzNom and beyond).
 </p>
 <h4>Dynamics and contact</h4>
 <p>
