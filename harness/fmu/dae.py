@@ -403,6 +403,18 @@ class _Translator:
             for k, it in enumerate(items):
                 arr[k] = it
             return arr
+        if kind == "range":
+            start = self.eval(body["start_expression"], env, no_event)
+            stop = self.eval(body["stop_expression"], env, no_event)
+            step = 1 if body.get("explicit_step_expression") is None else self.eval(
+                body["explicit_step_expression"], env, no_event)
+            if not all(_is_num(x) for x in (start, stop, step)):
+                raise self.unsupported("range a:b whose bounds depend on variables")
+            values = np.arange(start, stop + (0.5 * step), step)
+            arr = np.empty(len(values), dtype=object)
+            for k, x in enumerate(values):
+                arr[k] = int(x) if float(x).is_integer() else float(x)
+            return arr
         if kind == "function_value":
             return env["__values__"][body["value"]]
         if kind == "string_conversion":
@@ -580,6 +592,11 @@ class _Translator:
                     key.append(int(v) - 1)
             elif kind in ("colon", "all", ":") or (isinstance(kind, dict) and "colon" in kind):
                 key.append(slice(None))
+            elif isinstance(kind, dict) and "slice" in kind:
+                v = self.eval(kind["slice"], env, no_event)
+                if not isinstance(v, np.ndarray) or not all(_is_num(x) for x in v.flat):
+                    raise self.unsupported("array slice that depends on a variable")
+                key.append([int(x) - 1 for x in v.flat])
             else:
                 raise self.unsupported(f"subscript of kind {kind}")
         out = base[tuple(key)]

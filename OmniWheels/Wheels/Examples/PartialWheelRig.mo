@@ -1,0 +1,41 @@
+within OmniWheels.Wheels.Examples;
+partial model PartialWheelRig
+  "Test rig: a carrier moved from rest to a constant velocity, and an axle driven from rest to a constant speed"
+  extends OmniWheels.Icons.Example;
+
+  parameter Units.Radius R = 0.1 "Wheel radius" annotation (Dialog(group="Wheel"));
+  parameter Units.Velocity speed = 1 "Final speed of the carrier over the ground"
+    annotation (Dialog(group="Motion"));
+  parameter Units.Angle travelAngle = 0
+    "Direction of travel, measured from the wheel's forward axis (world x) about z"
+    annotation (Dialog(group="Motion"));
+  parameter Units.AngularVelocity spin = 10 "Final commanded speed of the axle"
+    annotation (Dialog(group="Motion"));
+  parameter Units.Time rampTime = 0.5 "Time of the linear rise of speed and spin from rest"
+    annotation (Dialog(group="Motion"));
+  parameter Units.Height height = 0.095
+    "Height of the wheel centre: sets the load, about c_z*(R - height) in steady state"
+    annotation (Dialog(group="Load"));
+
+  OmniWheels.Wheels.Sources.PrescribedCarrier carrier(
+    velocity={speed*cos(travelAngle), speed*sin(travelAngle)},
+    rampTime=rampTime, height=height) "Moves the wheel carrier"
+    annotation (Placement(transformation(extent={{-10,40},{10,60}})));
+  OmniWheels.Wheels.Drives.IdealSpeedDrive drive "Drives the axle"
+    annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+
+equation
+  drive.wRef = spin*(if time < rampTime then time/rampTime else 1);
+
+  annotation (Documentation(info="<html>
+<p>
+The common part of the wheel rigs: the carrier of the wheel (its centre at
+<code>height</code>, yaw 0, so the wheel's forward axis is world x) moves in
+the direction <code>travelAngle</code>, its speed rising linearly from 0 to
+<code>speed</code> within <code>rampTime</code>; the axle is driven at a speed
+rising likewise from 0 to <code>spin</code>. The rig starts from rest, not in
+rolling equilibrium. An extending rig adds the wheel and connects it to
+<code>carrier.carrier</code> and <code>drive.flange</code>.
+</p>
+</html>"));
+end PartialWheelRig;

@@ -1,0 +1,23 @@
+within OmniWheels.Wheels.Examples;
+model RegularWheelOnRig "Regular wheel on the test rig"
+  extends OmniWheels.Wheels.Examples.PartialWheelRig;
+
+  OmniWheels.Wheels.RegularWheel wheel(R=R) "Wheel under test"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+
+equation
+  connect(carrier.carrier, wheel.carrier);
+  connect(drive.flange, wheel.axle);
+
+  annotation (
+    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
+    Documentation(info="<html>
+<p>
+A regular wheel with a TMeasy tire on the rig of
+<a href=\"modelica://OmniWheels.Wheels.Examples.PartialWheelRig\">PartialWheelRig</a>.
+Plot <code>wheel.tire.fx</code>, <code>wheel.tire.fy</code> and
+<code>wheel.tire.fz</code>; with <code>travelAngle</code> &ne; 0 the wheel also
+slips sideways and the lateral force appears.
+</p>
+</html>"));
+end RegularWheelOnRig;

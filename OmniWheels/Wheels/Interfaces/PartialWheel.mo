@@ -1,0 +1,121 @@
+within OmniWheels.Wheels.Interfaces;
+partial model PartialWheel
+  "Wheel on a 3D carrier, driven through its axle: TYDEX C and W axes, hub dynamics, carrier reactions"
+  extends OmniWheels.Icons.Wheel;
+
+  parameter Units.Radius R = 0.1 "Nominal (unloaded) outer radius of the wheel (> 0)"
+    annotation (Dialog(group="Geometry"));
+  parameter Units.Inertia J = 0.01
+    "Moment of inertia about the axle of the hub and all that spins rigidly with it (> 0)"
+    annotation (Dialog(group="Hub"));
+  parameter Units.RotationalDampingConstant dBearing = 0
+    "Viscous friction of the axle bearing (>= 0)"
+    annotation (Dialog(group="Hub"));
+
+  OmniWheels.Interfaces.Carrier carrier "Wheel carrier; its origin is the wheel centre"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90, origin={0,100})));
+  OmniWheels.Interfaces.Flange_a axle
+    "Hub; positive rotation (about Ce_y) rolls the wheel forward"
+    annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+
+  Real Ce_x[3](each final unit="1") "Carrier x axis (forward, in the wheel plane), resolved in world";
+  Real Ce_y[3](each final unit="1") "Carrier y axis = wheel axis (to the left), resolved in world";
+  Real Ce_z[3](each final unit="1") "Carrier z axis (Ce_x x Ce_y), resolved in world";
+  Real We_x[3](each final unit="1") "W axes: forward, along the ground and the wheel plane";
+  Real We_y[3](each final unit="1") "W axes: to the left, along the ground (We_z x We_x)";
+  Units.Velocity v[3] "Velocity of the wheel centre, resolved in world";
+  Units.Velocity vx "Velocity of the wheel centre along We_x";
+  Units.Velocity vy "Velocity of the wheel centre along We_y";
+  Units.Velocity vz "Velocity of the wheel centre along We_z (up)";
+  Units.Height h "Height of the wheel centre above the ground (the plane z = 0)";
+  Units.Angle phi "Rotation angle of the hub relative to the carrier (= axle.phi)";
+  Units.AngularVelocity omega "Spin of the hub relative to the carrier (= der(phi))";
+  Units.Force fGround[3]
+    "Resultant force of the ground on the wheel, resolved in world (set by an extending class)";
+  Units.Torque tGround[3]
+    "Resultant moment of the ground forces about the wheel centre, resolved in world (set by an extending class)";
+
+protected
+  Real cPsi = cos(carrier.angles[1]);
+  Real sPsi = sin(carrier.angles[1]);
+  Real cTheta = cos(carrier.angles[2]);
+  Real sTheta = sin(carrier.angles[2]);
+  Real cPhi = cos(carrier.angles[3]);
+  Real sPhi = sin(carrier.angles[3]);
+
+equation
+  assert(R > 0, "R = " + String(R) + " m is invalid: the wheel radius must be > 0");
+  assert(J > 0, "J = " + String(J) + " kg.m2 is invalid: the hub inertia must be > 0");
+  assert(dBearing >= 0, "dBearing = " + String(dBearing)
+    + " N.m.s/rad is invalid: the bearing friction must be >= 0");
+
+  // Columns 1 and 2 of R = Rz(psi)*Ry(theta)*Rx(phi), see Interfaces.Carrier.
+  Ce_x = {cPsi*cTheta, sPsi*cTheta, -sTheta};
+  Ce_y = {cPsi*sTheta*sPhi - sPsi*cPhi, sPsi*sTheta*sPhi + cPsi*cPhi, cTheta*sPhi};
+  Ce_z = cross(Ce_x, Ce_y);
+  // W axes on flat ground: We_x is horizontal and in the wheel plane.
+  We_x = {Ce_y[2], -Ce_y[1], 0}/sqrt(Ce_y[1]^2 + Ce_y[2]^2);
+  We_y = {-We_x[2], We_x[1], 0};
+
+  v = der(carrier.r_0);
+  vx = v*We_x;
+  vy = v*We_y;
+  vz = v[3];
+  h = carrier.r_0[3];
+
+  phi = axle.phi;
+  omega = der(phi);
+  // Spin of the hub; the gyroscopic moment of the spinning hub is neglected.
+  J*der(omega) = axle.tau + Ce_y*tGround - dBearing*omega;
+  // The wheel has no mass of its own in translation (it belongs to the body
+  // that carries it): the carrier takes the ground force, and every moment
+  // but the spin about the axle. The reaction of the drive torque is left to
+  // the drive, as in PlanarMechanics' wheels.
+  zeros(3) = carrier.f + fGround;
+  zeros(3) = carrier.t + tGround + (axle.tau - J*der(omega))*Ce_y;
+
+  annotation (Documentation(info="<html>
+<p>
+What every wheel of this library shares: a carrier
+(<a href=\"modelica://OmniWheels.Interfaces.Carrier\">Interfaces.Carrier</a>),
+whose origin is the wheel centre, and an axle flange driving the hub. From the
+carrier's motion it computes the TYDEX axes and the velocity of the wheel
+centre; an extending class adds the contact with the ground and sets the
+resultant ground force <code>fGround</code> and its moment
+<code>tGround</code> about the wheel centre.
+</p>
+<h4>Frames (TYDEX, paper section 2.3.2)</h4>
+<ul>
+<li><strong>C axes</strong> (carrier): <code>Ce_x</code> forward in the wheel plane,
+<code>Ce_y</code> the wheel axis to the left, <code>Ce_z</code> up for a level
+carrier.</li>
+<li><strong>W axes</strong> at the road contact: <code>We_z</code> is the ground
+normal (world z), <code>We_x</code> the horizontal direction in the wheel plane
+(<code>Ce_y x We_z</code>, normalised), <code>We_y = We_z x We_x</code>.</li>
+</ul>
+<p>
+The ground is the plane z = 0; the height of the wheel centre is
+<code>h = carrier.r_0[3]</code>.
+</p>
+<h4>Signs</h4>
+<ul>
+<li><code>axle.phi</code> is the hub angle relative to the carrier;
+positive rotation about <code>Ce_y</code> rolls the wheel forward
+(the contact point moves backwards relative to the centre).</li>
+<li><code>axle.tau</code> is the torque driving the hub (flow into the wheel).</li>
+<li><code>carrier.f</code>, <code>carrier.t</code> are the force and the moment
+about the wheel centre that the carrier exerts on the wheel (world axes).</li>
+</ul>
+<h4>Equations</h4>
+<pre>
+  J*der(omega) = axle.tau + Ce_y*tGround - dBearing*omega
+  carrier.f = -fGround
+  carrier.t = -tGround - (axle.tau - J*der(omega))*Ce_y
+</pre>
+<p>
+The wheel's mass is not modelled here: it belongs to the body that carries
+the wheel. The gyroscopic moment of the spinning hub and the reaction of the
+drive on the carrier are neglected.
+</p>
+</html>"));
+end PartialWheel;

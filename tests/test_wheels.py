@@ -1,0 +1,122 @@
+"""Regular and single-roller wheels (issue 4) against geometry and the TMeasy closed forms.
+
+The rigs differentiate the prescribed carrier position, a DAE of index above
+one that Rumoca's own simulator does not reduce; they run on the FMU route,
+whose exporter reduces it.  Expected values come from :mod:`harness.tmeasy`
+and the slip definitions of the paper (eqs. 5 and 6), never from a simulation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from harness.simulate import simulate_model
+from harness.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
+
+SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
+REGULAR_RIG = "OmniWheels.Wheels.Examples.RegularWheelOnRig"
+COASTING = "OmniWheels.Wheels.Examples.CoastingOmniWheel"
+R, HEIGHT = 0.1, 0.095  # the rigs' defaults
+MECANUM = math.pi / 4
+
+
+def steady(result, name: str) -> float:
+    return float(result[name][-1])
+
+
+def contact_state(height: float = HEIGHT) -> tuple[float, float]:
+    """Static load and Rill rolling radius rD = R - p/3 for a wheel centre at ``height``."""
+    penetration = R - height
+    return CZ * penetration, R - penetration / 3
+
+
+RIG_CASES = {
+    "braking": {"speed": 1.0, "spin": 9.0},
+    "driving": {"speed": 1.0, "spin": 11.0},
+    "sideways": {"speed": 0.5, "spin": 5.0, "travelAngle": 0.4},
+    "mirrored": {"speed": 1.0, "spin": 9.0, "travelAngle": -0.2, "rollerAngle": -MECANUM},
+    "omni": {"speed": 0.8, "spin": 6.0, "travelAngle": 0.3, "rollerAngle": 0.0},
+}
+
+
+@pytest.fixture(scope="module", params=sorted(RIG_CASES))
+def srw_case(request):
+    params = RIG_CASES[request.param]
+    return params, simulate_model(SRW_RIG, params=params, tolerance=1e-8)
+
+
+def test_srw_force_is_perpendicular_to_the_free_rolling_direction(srw_case) -> None:
+    _, r = srw_case
+    fFw, fR = r["wheel.fFw"], r["wheel.fR"]
+    assert np.max(np.abs(fFw)) > 1.0
+    assert np.max(np.abs(fR)) <= 1e-9 * np.max(np.abs(fFw))
+
+
+def test_srw_follows_the_tire_curve_with_the_slip_of_eq6(srw_case) -> None:
+    params, r = srw_case
+    delta = params.get("rollerAngle", MECANUM)
+    theta = params.get("travelAngle", 0.0)
+    load, rD = contact_state()
+    omega = params["spin"]
+    vx, vy = params["speed"] * math.cos(theta), params["speed"] * math.sin(theta)
+    slip_velocity = math.cos(delta) * (vx - rD * omega) + math.sin(delta) * vy  # eq. (6)
+    slip = -slip_velocity / (rD * abs(omega) + V_NUM)  # eq. (5)
+    expected = float(tmeasy_force(slip, table_at(load, X_NOM, X_2NOM)))
+    assert steady(r, "wheel.tire.fz") == pytest.approx(load, rel=1e-6)
+    assert steady(r, "wheel.fFw") == pytest.approx(expected, rel=1e-4)
+
+
+def test_srw_no_force_when_moving_along_the_free_rolling_direction() -> None:
+    r = simulate_model(SRW_RIG, params={"travelAngle": MECANUM + math.pi / 2, "spin": 0.0}, tolerance=1e-8)
+    assert np.max(np.abs(r["wheel.fFw"])) < 1e-6
+    assert np.max(np.abs(r["wheel.tire.fx"])) < 1e-6 and np.max(np.abs(r["wheel.tire.fy"])) < 1e-6
+
+
+def test_mirrored_wheel_gives_the_mirrored_force() -> None:
+    case = {"speed": 1.0, "spin": 8.0, "travelAngle": 0.35}
+    right = simulate_model(SRW_RIG, params=case | {"rollerAngle": MECANUM}, tolerance=1e-8)
+    left = simulate_model(SRW_RIG, params=case | {"rollerAngle": -MECANUM, "travelAngle": -0.35}, tolerance=1e-8)
+    scale = np.max(np.abs(right["wheel.tire.fx"]))
+    np.testing.assert_allclose(left["wheel.tire.fx"], right["wheel.tire.fx"], atol=1e-8 * scale)
+    np.testing.assert_allclose(left["wheel.tire.fy"], -right["wheel.tire.fy"], atol=1e-8 * scale)
+    np.testing.assert_allclose(left["drive.tau"], right["drive.tau"], atol=1e-8 * scale)
+
+
+@pytest.mark.parametrize("case", [{"speed": 1.0, "spin": 9.0}, {"speed": 1.0, "spin": 10.5, "travelAngle": 0.1}],
+                         ids=["longitudinal", "combined"])
+def test_regular_wheel_force_is_the_combined_tmeasy_force(case: dict[str, float]) -> None:
+    r = simulate_model(REGULAR_RIG, params=case, tolerance=1e-8)
+    load, rD = contact_state()
+    theta = case.get("travelAngle", 0.0)
+    v_roll = rD * case["spin"] + V_NUM
+    sx = -(case["speed"] * math.cos(theta) - rD * case["spin"]) / v_roll
+    sy = -(case["speed"] * math.sin(theta)) / v_roll
+    fx, fy = combined_force(sx, sy, load)
+    assert steady(r, "wheel.tire.fx") == pytest.approx(fx, rel=1e-4)
+    assert steady(r, "wheel.tire.fy") == pytest.approx(fy, rel=1e-4, abs=1e-6)
+    # the carrier takes the ground force
+    assert steady(r, "carrier.carrier.f[1]") == pytest.approx(fx, rel=1e-6)
+
+
+def test_drive_torque_balances_the_tire_force_in_steady_state() -> None:
+    r = simulate_model(SRW_RIG, params={"speed": 1.0, "spin": 9.0}, tolerance=1e-8)
+    _, rD = contact_state()
+    # steady spin: the drive holds the moment of the ground force about the axle
+    assert steady(r, "drive.tau") == pytest.approx(rD * steady(r, "wheel.tire.fx"), rel=1e-6)
+
+
+def test_coasting_wheel_loses_energy_only_by_slip_and_bearing_friction() -> None:
+    r = simulate_model(COASTING, tolerance=1e-9)
+    t = r.time
+    bearing = 0.01 * r["wheel.omega"] ** 2
+    slip = -r["wheel.tire.force.F"] * r["wheel.tire.vSfw"]  # power into the tire at the contact
+    deflection = 0.5 * 1e5 * r["wheel.tire.force.deflection.e"] ** 2
+    energy = r["kineticEnergy"] + deflection
+    lost = energy[0] - energy
+    dissipated = np.concatenate([[0.0], np.cumsum(np.diff(t) * 0.5 * ((bearing + slip)[1:] + (bearing + slip)[:-1]))])
+    assert lost[-1] > 0.1 * energy[0]  # it does coast down
+    assert abs(lost[-1] - dissipated[-1]) <= 0.01 * lost[-1]
+    np.testing.assert_allclose(lost, dissipated, atol=0.01 * lost[-1])
