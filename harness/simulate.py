@@ -228,10 +228,14 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         times.append(t)
         rows.append(list(get(vrs)))
         if monitors:
+            failed = []
             for (vr, message, arg_vrs), flag in zip(monitors, get([m[0] for m in monitors])):
                 if flag > 0.5:
                     values = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
-                    raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: {message.format(*values)}")
+                    failed.append(message.format(*values))
+            if failed:
+                # every assertion that fails at this instant, not just the first
+                raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
         if residuals:
             for (vr, names), value in zip(residuals, get([r[0] for r in residuals])):
                 if abs(value) > worst_residual[0]:

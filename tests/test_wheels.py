@@ -120,3 +120,24 @@ def test_coasting_wheel_loses_energy_only_by_slip_and_bearing_friction() -> None
     assert lost[-1] > 0.1 * energy[0]  # it does coast down
     assert abs(lost[-1] - dissipated[-1]) <= 0.01 * lost[-1]
     np.testing.assert_allclose(lost, dissipated, atol=0.01 * lost[-1])
+
+
+BAD_INPUT = {
+    "R_zero": (SRW_RIG, {"R": 0.0}, "R = 0 m is invalid: the wheel radius must be > 0"),
+    "J_zero": (SRW_RIG, {"wheel.J": 0.0}, "J = 0 kg.m2 is invalid: the hub inertia must be > 0"),
+    "dBearing_negative": (SRW_RIG, {"wheel.dBearing": -0.1}, "dBearing = -0.1 N.m.s/rad is invalid"),
+    "rollerAngle_90deg": (SRW_RIG, {"rollerAngle": math.pi / 2}, "rollerAngle = 1.5708 rad is invalid"),
+    "rollerAngle_minus_100deg": (SRW_RIG, {"rollerAngle": -1.75}, "rollerAngle = -1.75 rad is invalid"),
+    "mass_zero": (COASTING, {"body.m": 0.0}, "m = 0 kg is invalid: the carried mass must be > 0"),
+    "rampTime_negative": (SRW_RIG, {"rampTime": -1.0}, "rampTime = -1 s is invalid"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_INPUT))
+def test_bad_wheel_input_stops_with_the_parameter_named(case: str) -> None:
+    from harness.errors import SimulationError
+
+    model, params, message = BAD_INPUT[case]
+    with pytest.raises(SimulationError, match="assertion failed at t = 0") as info:
+        simulate_model(model, params=params)
+    assert message in str(info.value)

@@ -20,14 +20,17 @@ the model name, the options and the versions of the tools.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
 import re
 import shutil
+import sys
 import tempfile
 import time
 import zipfile
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -237,10 +240,15 @@ def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) 
         except RuntimeError as error:
             raise UnsupportedConstructError(model, f"CasADi could not export the equations: {error}") from None
         compile_opts: dict[str, object] = {"include_dirs": [include]}
-        try:
-            files = dae.compile_fmu(files, compile_opts)
-        except RuntimeError as error:
-            raise CompileError(model, str(error), compiler="gcc (CasADi FMU sources)") from None
+        with _captured_output() as compiler_output:
+            try:
+                files = dae.compile_fmu(files, compile_opts)
+            except RuntimeError as error:
+                failure = str(error)
+            else:
+                failure = ""
+        if failure:
+            raise CompileError(model, f"{failure}\n{compiler_output.read()}", compiler="gcc (CasADi FMU sources)")
         packed = Path(dae.pack_fmu(files, {}))
         md = zipfile.ZipFile(packed).read("modelDescription.xml").decode()
         resource["counts"]["build_seconds"] = round(time.perf_counter() - t0, 3)
@@ -255,6 +263,39 @@ def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) 
         shutil.rmtree(workdir, ignore_errors=True)
     return BuildInfo(out, False, time.perf_counter() - t0, resource["counts"]["states"],
                      resource["counts"]["event_indicators"], resource["counts"]["nonlinear_blocks"])
+
+
+class _Output:
+    def __init__(self) -> None:
+        self.text = ""
+
+    def read(self) -> str:
+        return self.text
+
+
+@contextlib.contextmanager
+def _captured_output() -> Iterator[_Output]:
+    """Collect what the C compiler prints (at file-descriptor level) instead of showing it.
+
+    CasADi's generated wrapper draws harmless warnings from gcc; they are kept
+    for the error message of a compilation that fails.
+    """
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    result = _Output()
+    with tempfile.TemporaryFile(mode="w+b") as sink:
+        os.dup2(sink.fileno(), 1)
+        os.dup2(sink.fileno(), 2)
+        try:
+            yield result
+        finally:
+            os.dup2(saved[0], 1)
+            os.dup2(saved[1], 2)
+            for fd in saved:
+                os.close(fd)
+            sink.seek(0)
+            result.text = sink.read().decode(errors="replace")[-20000:]
 
 
 def read_resource(fmu: Path) -> dict | None:
