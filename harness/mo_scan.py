@@ -75,6 +75,25 @@ class Experiment:
         """The relative tolerance, defaulting to 1e-6."""
         return self.tolerance if self.tolerance is not None else self.DEFAULT_TOLERANCE
 
+    def resolve(self, start_time: float | None = None, stop_time: float | None = None,
+                interval: float | None = None, tolerance: float | None = None) -> tuple[float, float, float, float]:
+        """(start, stop, output interval, tolerance): overrides where given, else this annotation.
+
+        Without an Interval in the annotation the output interval is
+        (stop - start)/500 of the span actually simulated. Raises ValueError for
+        an empty span or a non-positive interval or tolerance.
+        """
+        t0 = self.start_time if start_time is None else float(start_time)
+        t1 = self.stop_time if stop_time is None else float(stop_time)
+        if not t1 > t0:
+            raise ValueError(f"stop time {t1:g} is not after start time {t0:g}")
+        dt = float(interval) if interval is not None else (
+            self.interval if self.interval is not None else (t1 - t0) / self.DEFAULT_INTERVALS)
+        rtol = self.rtol if tolerance is None else float(tolerance)
+        if not (dt > 0 and rtol > 0):
+            raise ValueError(f"interval ({dt:g}) and tolerance ({rtol:g}) must be positive")
+        return t0, t1, dt, rtol
+
 
 @dataclass(frozen=True)
 class ModelicaClass:

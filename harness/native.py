@@ -144,15 +144,11 @@ def simulate(
     interval is (stop - start)/500. The absolute tolerance equals the
     relative one. Raises UnknownModelError, CompileError or SimulationError.
     """
-    exp = experiment_of(model, library_file=library_file)
-    t0 = exp.start_time if start_time is None else float(start_time)
-    t1 = exp.stop_time if stop_time is None else float(stop_time)
-    if not t1 > t0:
-        raise SimulationError(model, ROUTE, f"stop time {t1:g} is not after start time {t0:g}")
-    dt = interval if interval is not None else (exp.interval if exp.interval is not None else (t1 - t0) / 500)
-    rtol = exp.rtol if tolerance is None else float(tolerance)
-    if not (dt > 0 and rtol > 0):
-        raise SimulationError(model, ROUTE, f"interval ({dt:g}) and tolerance ({rtol:g}) must be positive")
+    try:
+        t0, t1, dt, rtol = experiment_of(model, library_file=library_file).resolve(
+            start_time, stop_time, interval, tolerance)
+    except ValueError as exc:
+        raise SimulationError(model, ROUTE, str(exc)) from None
     handle = load(model, library_file=library_file)
     if params:
         handle = _with_params(handle, model, params)

@@ -204,12 +204,10 @@ def simulate(
     """
     _check_model(model)
     exp = library.get_class(model).experiment or Experiment()
-    t0 = exp.start_time if start_time is None else float(start_time)
-    t1 = exp.stop_time if stop_time is None else float(stop_time)
-    dt = interval if interval is not None else (exp.interval if exp.interval is not None else (t1 - t0) / 500)
-    rtol = exp.rtol if tolerance is None else float(tolerance)
-    if not (t1 > t0 and dt > 0 and rtol > 0):
-        raise SimulationError(model, ROUTE, f"bad time span [{t0:g}, {t1:g}], interval {dt:g} or tolerance {rtol:g}")
+    try:
+        t0, t1, dt, rtol = exp.resolve(start_time, stop_time, interval, tolerance)
+    except ValueError as exc:
+        raise SimulationError(model, ROUTE, str(exc)) from None
     n = max(1, round((t1 - t0) / dt))
     prefix = model.replace(".", "_")
     simflags = ""

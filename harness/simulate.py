@@ -310,13 +310,11 @@ def simulate_model(
     from harness import native
     from harness.fmu import build_fmu
 
-    exp = native.experiment_of(model, library_file=library_file)
-    t0 = exp.start_time if start_time is None else float(start_time)
-    t1 = exp.stop_time if stop_time is None else float(stop_time)
-    if not t1 > t0:
-        raise SimulationError(model, "fmu", f"stop time {t1:g} is not after start time {t0:g}")
-    dt = interval if interval is not None else (exp.interval if exp.interval is not None else (t1 - t0) / 500)
-    rtol = exp.rtol if tolerance is None else float(tolerance)
+    try:
+        t0, t1, dt, rtol = native.experiment_of(model, library_file=library_file).resolve(
+            start_time, stop_time, interval, tolerance)
+    except ValueError as exc:
+        raise SimulationError(model, "fmu", str(exc)) from None
     info = build_fmu(model, library_file=library_file)
     options = SolverOptions(t0, t1, dt, rtol, max_step)
     return simulate_fmu(info.fmu, options, start_values=params, model=model, events=events, outputs=outputs)
