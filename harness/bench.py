@@ -24,12 +24,12 @@ class Timing:
     model: str
     model_time: float
     build_s: float
-    native_s: float
+    native_s: float | None
     fmu_s: float
 
     @property
-    def native_rtf(self) -> float:
-        return self.model_time / self.native_s
+    def native_rtf(self) -> float | None:
+        return None if self.native_s is None else self.model_time / self.native_s
 
     @property
     def fmu_rtf(self) -> float:
@@ -51,9 +51,12 @@ def measure(model: str, repeat: int = 3) -> Timing:
     info = build_fmu(model)
     build_s = time.perf_counter() - t0 if not info.cached else info.seconds
     options = SolverOptions(exp.start_time, exp.stop_time, exp.interval, exp.rtol)
-    native.load(model)  # compile once, time the simulation only
-    native_s = _best(lambda: native.simulate(model), repeat)
     fmu_s = _best(lambda: simulate_fmu(info.fmu, options, model=model), repeat)
+    try:
+        native.load(model)  # compile once, time the simulation only
+        native_s: float | None = _best(lambda: native.simulate(model), repeat)
+    except HarnessError:
+        native_s = None  # e.g. a DAE of index above one, which Rumoca's simulator does not reduce
     return Timing(model, exp.stop_time - exp.start_time, build_s, native_s, fmu_s)
 
 
@@ -72,8 +75,14 @@ def main(argv: list[str] | None = None) -> int:
             failures += 1
             print(f"{model:58s} failed: {error}")
             continue
-        print(f"{model:58s} {t.model_time:6.2f} {t.native_s:9.3f} {t.native_rtf:8.1f} {t.fmu_s:8.3f} "
-              f"{t.fmu_rtf:8.1f} {t.fmu_s / t.native_s:10.2f}")
+        if t.native_s is None:
+            native_cells = f"{'-':>9s} {'-':>8s}"
+            ratio = f"{'-':>10s}"
+        else:
+            native_cells = f"{t.native_s:9.3f} {t.native_rtf:8.1f}"
+            ratio = f"{t.fmu_s / t.native_s:10.2f}"
+        print(f"{model:58s} {t.model_time:6.2f} {native_cells} {t.fmu_s:8.3f} {t.fmu_rtf:8.1f} {ratio}"
+              f"  (build {t.build_s:.2f} s)")
     return 1 if failures else 0
 
 

@@ -141,6 +141,25 @@ def simulate_fmu(
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
+class _Reader:
+    """Reads a fixed list of Float64/Real variables with one FMI call into a reused buffer."""
+
+    def __init__(self, instance, is_fmi3: bool, vrs: list[int]) -> None:
+        self.n = len(vrs)
+        self.vrs = (ctypes.c_uint32 * self.n)(*vrs)
+        self.values = (ctypes.c_double * self.n)()
+        self.call = instance.fmi3GetFloat64 if is_fmi3 else instance.fmi2GetReal
+        self.component = instance.component
+        self.is_fmi3 = is_fmi3
+
+    def __call__(self) -> np.ndarray:
+        if self.is_fmi3:
+            self.call(self.component, self.vrs, self.n, self.values, self.n)
+        else:
+            self.call(self.component, self.vrs, self.n, self.values)
+        return np.frombuffer(self.values, dtype=np.float64, count=self.n).copy()
+
+
 def _event_iteration(instance, is_fmi3: bool) -> tuple[bool, float | None]:
     """Run the discrete-state update to a fixed point; return (terminate, next time event)."""
     needed = True
@@ -219,33 +238,39 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     )
 
     times: list[float] = []
-    rows: list[list[float]] = []
+    rows: list[np.ndarray] = []
 
     get = instance.getFloat64 if is_fmi3 else instance.getReal
+    # One FMI call per sample reads the outputs, the assertion flags and the
+    # Newton residuals together, into buffers allocated once.
+    read = _Reader(instance, is_fmi3, list(vrs) + [m[0] for m in monitors] + [r[0] for r in residuals])
+    n_out, n_mon = len(vrs), len(monitors)
     worst_residual = [0.0, ""]
 
     def sample(t: float) -> None:
+        values = read()
         times.append(t)
-        rows.append(list(get(vrs)))
-        if monitors:
+        rows.append(values[:n_out])
+        flags = values[n_out:n_out + n_mon]
+        if n_mon and np.any(flags > 0.5):
             failed = []
-            for (vr, message, arg_vrs), flag in zip(monitors, get([m[0] for m in monitors])):
+            for (_, message, arg_vrs), flag in zip(monitors, flags):
                 if flag > 0.5:
-                    values = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
-                    failed.append(message.format(*values))
-            if failed:
-                # every assertion that fails at this instant, not just the first
-                raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
+                    args = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
+                    failed.append(message.format(*args))
+            # every assertion that fails at this instant, not just the first
+            raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
         if residuals:
-            for (vr, names), value in zip(residuals, get([r[0] for r in residuals])):
-                if abs(value) > worst_residual[0]:
-                    worst_residual[:] = [abs(value), names]
+            res = np.abs(values[n_out + n_mon:])
+            k = int(np.argmax(res))
+            if res[k] > worst_residual[0]:
+                worst_residual[:] = [float(res[k]), residuals[k][1]]
 
     t = t0
-    n_out = 0
+    n_grid = 0
     sample(t)
     while not (t > t1 or isclose(t, t1, rel_tol=0, abs_tol=1e-12 * max(1.0, abs(t1)))):
-        next_grid = t0 + (n_out + 1) * interval
+        next_grid = t0 + (n_grid + 1) * interval
         target = min(next_grid, t1)
         if next_time_event is not None and next_time_event < target:
             target = next_time_event
@@ -266,7 +291,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         time_event = next_time_event is not None and isclose(t, next_time_event, rel_tol=0, abs_tol=1e-12)
         on_grid = isclose(t, next_grid, rel_tol=0, abs_tol=1e-9 * interval)
         if on_grid:
-            n_out += 1
+            n_grid += 1
         if state_event or time_event or step_event:
             sample(t)  # left limit
             if events is not None and (state_event or time_event):

@@ -20,7 +20,7 @@ model IndividualRollerWheel
   parameter Units.FrictionCoefficient rollingResistance = 0.005
     "Rolling resistance coefficient of a roller: resisting torque = rollingResistance*load*roller radius (>= 0)"
     annotation (Dialog(group="Rollers"));
-  parameter OmniWheels.Tires.Records.TireData rollerData(R0=R)
+  parameter OmniWheels.Tires.Records.TireData rollerData(R0=R, cx=1e7, cy=1e7)
     "Tire data of every roller's contact: x tables, cx, dx along the roller axis (as in SingleRollerWheel), y tables, cy, dy along the roller's rolling direction, cz, dz the contact (R0 unused)"
     annotation (Dialog(group="Roller contact"));
 
@@ -72,7 +72,27 @@ model IndividualRollerWheel
     each name="rollerData.y", each cName="rollerData.cy", each dName="rollerData.dy")
     "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)";
 
+  RollerContact contact[nRollers](each cz=rollerData.cz, each dz=rollerData.dz,
+    each cosHalfPitch=cosHalfPitch, each R=R) "Normal force of each roller";
+
 protected
+  model RollerContact
+    "Normal force of one roller: penetration of its profile, only inside its sector |beta| < pi/n"
+    parameter Units.TranslationalSpringConstant cz "Vertical contact stiffness";
+    parameter Units.TranslationalDampingConstant dz "Vertical contact damping";
+    parameter Real cosHalfPitch(unit="1") "cos(pi/n)";
+    parameter Units.Radius R "Wheel radius (scales the penetration in the contact condition)";
+    input Real cosBeta(unit="1") "cos of the angle between the roller's spoke and the downward direction";
+    input Units.Length p "Penetration of the roller's profile into the ground";
+    input Units.Velocity pDot "Penetration rate";
+    output Units.Force fz "Normal force of the ground on the roller (>= 0)";
+  equation
+    // One plain relation: the roller touches while inside its sector and below
+    // the ground. Its zero crossings (hand-over, touch-down, lift-off) are
+    // state events; the noEvent inside only keeps min() from adding a second one.
+    fz = if noEvent(min(cosBeta - cosHalfPitch, p/R)) > 0 then noEvent(max(cz*p + dz*pDot, 0)) else 0;
+  end RollerContact;
+
   constant Real pi = 3.14159265358979323846;
   constant Real aTiny(unit="1") = 1e-9
     "Added in quadrature when normalising the ground projection of a roller axis: it vanishes for a roller at the top of an omni-wheel, where the roller has no contact anyway";
@@ -100,14 +120,18 @@ equation
     + " is invalid: the rolling resistance coefficient must be >= 0");
 
   nPerp = sqrt(1 - Ce_y[3]^2);
-  dDown = (Ce_y[3]*Ce_y - {0.0, 0.0, 1.0})/nPerp;
+  dDown[1] = Ce_y[3]*Ce_y[1]/nPerp;
+  dDown[2] = Ce_y[3]*Ce_y[2]/nPerp;
+  dDown[3] = (Ce_y[3]*Ce_y[3] - 1)/nPerp;
 
   for i in 1:nRollers loop
     // Geometry of roller i (eq. 3 with the hub angle; alpha = pi is the bottom).
     alpha[i] = phi + 2*pi*i/nRollers;
-    u[i, :] = sin(alpha[i])*Ce_x + cos(alpha[i])*Ce_z;
-    t[i, :] = -cos(alpha[i])*Ce_x + sin(alpha[i])*Ce_z;
-    a[i, :] = cos(rollerAngle)*t[i, :] + sin(rollerAngle)*Ce_y;
+    for k in 1:3 loop
+      u[i, k] = sin(alpha[i])*Ce_x[k] + cos(alpha[i])*Ce_z[k];
+      t[i, k] = -cos(alpha[i])*Ce_x[k] + sin(alpha[i])*Ce_z[k];
+      a[i, k] = cos(rollerAngle)*t[i, k] + sin(rollerAngle)*Ce_y[k];
+    end for;
     cosBeta[i] = -u[i, 3]/nPerp;
 
     // Contact: the lowest point of the profile arc (radius profileRadius, centre
@@ -115,22 +139,33 @@ equation
     // boundary (hand-over) and touch-down are one plain relation: state events.
     p[i] = profileRadius*nPerp - (h + eProfile*u[i, 3]);
     pDot[i] = -vz + eProfile*omega*t[i, 3];
-    fz[i] = if noEvent(min(cosBeta[i] - cosHalfPitch, p[i]/R)) > 0 then
-      noEvent(max(rollerData.cz*p[i] + rollerData.dz*pDot[i], 0)) else 0;
+    contact[i].cosBeta = cosBeta[i];
+    contact[i].p = p[i];
+    contact[i].pDot = pDot[i];
+    fz[i] = contact[i].fz;
 
     // Contact point, with Rill's dynamic radius (profileRadius - p/3) below the
     // profile centre, as the SingleRollerWheel's rD = R - p/3.
-    q[i, :] = eProfile*u[i, :] + (profileRadius - noEvent(max(p[i], 0))/3)*dDown;
-    rv[i, :] = q[i, :] - R0*u[i, :];
-    yr[i, :] = {a[i, 1], a[i, 2], 0.0}/sqrt(a[i, 1]^2 + a[i, 2]^2 + aTiny^2);
-    xr[i, :] = {yr[i, 2], -yr[i, 1], 0.0};
-    rHub[i] = -(q[i, :]*dDown);
-    rRoll[i] = sqrt(noEvent(max(rv[i, :]*rv[i, :] - (a[i, :]*rv[i, :])^2, 0)));
+    for k in 1:3 loop
+      q[i, k] = eProfile*u[i, k] + (profileRadius - noEvent(max(p[i], 0))/3)*dDown[k];
+      rv[i, k] = q[i, k] - R0*u[i, k];
+    end for;
+    yr[i, 1] = a[i, 1]/sqrt(a[i, 1]^2 + a[i, 2]^2 + aTiny^2);
+    yr[i, 2] = a[i, 2]/sqrt(a[i, 1]^2 + a[i, 2]^2 + aTiny^2);
+    yr[i, 3] = 0;
+    xr[i, 1] = yr[i, 2];
+    xr[i, 2] = -yr[i, 1];
+    xr[i, 3] = 0;
+    rHub[i] = -(q[i, 1]*dDown[1] + q[i, 2]*dDown[2] + q[i, 3]*dDown[3]);
+    rRoll[i] = sqrt(noEvent(max(rv[i, 1]^2 + rv[i, 2]^2 + rv[i, 3]^2
+      - (a[i, 1]*rv[i, 1] + a[i, 2]*rv[i, 2] + a[i, 3]*rv[i, 3])^2, 0)));
 
     // Slip: hub rotation about Ce_y plus the roller's spin about its axis.
-    vS[i, :] = v + omega*cross(Ce_y, q[i, :]) + w[i]*cross(a[i, :], rv[i, :]);
-    vSy[i] = vS[i, :]*yr[i, :];
-    vSx[i] = vS[i, :]*xr[i, :];
+    vS[i, 1] = v[1] + omega*(Ce_y[2]*q[i, 3] - Ce_y[3]*q[i, 2]) + w[i]*(a[i, 2]*rv[i, 3] - a[i, 3]*rv[i, 2]);
+    vS[i, 2] = v[2] + omega*(Ce_y[3]*q[i, 1] - Ce_y[1]*q[i, 3]) + w[i]*(a[i, 3]*rv[i, 1] - a[i, 1]*rv[i, 3]);
+    vS[i, 3] = v[3] + omega*(Ce_y[1]*q[i, 2] - Ce_y[2]*q[i, 1]) + w[i]*(a[i, 1]*rv[i, 2] - a[i, 2]*rv[i, 1]);
+    vSy[i] = vS[i, 1]*yr[i, 1] + vS[i, 2]*yr[i, 2];
+    vSx[i] = vS[i, 1]*xr[i, 1] + vS[i, 2]*xr[i, 2];
     vRoll[i] = noEvent(max(rHub[i]*abs(omega), rRoll[i]*abs(w[i])));
 
     axial[i].Fz = fz[i];
@@ -139,20 +174,28 @@ equation
     rolling[i].Fz = fz[i];
     rolling[i].vSlip = vSx[i];
     rolling[i].vRoll = vRoll[i];
-    fT[i, :] = axial[i].F*yr[i, :] + rolling[i].F*xr[i, :];
-    f[i, :] = fT[i, :] + {0.0, 0.0, fz[i]};
+    for k in 1:3 loop
+      fT[i, k] = axial[i].F*yr[i, k] + rolling[i].F*xr[i, k];
+    end for;
+    f[i, 1] = fT[i, 1];
+    f[i, 2] = fT[i, 2];
+    f[i, 3] = fT[i, 3] + fz[i];
 
     // Roller spin: a body of revolution, so only the friction force has a
     // moment about its axis; bearing friction and rolling resistance resist it.
-    tauRoller[i] = a[i, :]*cross(rv[i, :], fT[i, :]);
+    tauRoller[i] = a[i, 1]*(rv[i, 2]*fT[i, 3] - rv[i, 3]*fT[i, 2])
+      + a[i, 2]*(rv[i, 3]*fT[i, 1] - rv[i, 1]*fT[i, 3])
+      + a[i, 3]*(rv[i, 1]*fT[i, 2] - rv[i, 2]*fT[i, 1]);
     rollerInertia*der(w[i]) = tauRoller[i] - rollerFriction*w[i]
       - rollingResistance*fz[i]*rRoll[i]*(rRoll[i]*w[i])/(noEvent(abs(rRoll[i]*w[i])) + rollerData.vNum);
   end for;
 
-  fGround = {sum(f[:, 1]), sum(f[:, 2]), sum(f[:, 3])};
-  tGround = {sum(q[:, 2].*f[:, 3] - q[:, 3].*f[:, 2]),
-             sum(q[:, 3].*f[:, 1] - q[:, 1].*f[:, 3]),
-             sum(q[:, 1].*f[:, 2] - q[:, 2].*f[:, 1])};
+  fGround[1] = sum(f[j, 1] for j in 1:nRollers);
+  fGround[2] = sum(f[j, 2] for j in 1:nRollers);
+  fGround[3] = sum(f[j, 3] for j in 1:nRollers);
+  tGround[1] = sum(q[j, 2]*f[j, 3] - q[j, 3]*f[j, 2] for j in 1:nRollers);
+  tGround[2] = sum(q[j, 3]*f[j, 1] - q[j, 1]*f[j, 3] for j in 1:nRollers);
+  tGround[3] = sum(q[j, 1]*f[j, 2] - q[j, 2]*f[j, 1] for j in 1:nRollers);
 
   annotation (Documentation(info="<html>
 <p>TODO</p>
