@@ -3,8 +3,10 @@
 :func:`plot_signals` draws one row per signal: on the left the routes'
 curves over the reference, on the right the absolute error of each route
 against the reference on a log scale (against the first result when there is
-no reference). Matplotlib runs with the non-interactive Agg backend, so the
-functions work on a machine without a display.
+no reference; left out when there is neither a reference nor a second
+result). Labels carry the signals' units where the caller knows them.
+Matplotlib runs with the non-interactive Agg backend, so the functions work
+on a machine without a display.
 """
 
 from __future__ import annotations
@@ -29,6 +31,8 @@ function of the time points returning the signals there (an oracle)."""
 
 # Errors are drawn on a log axis; an exact zero is drawn at this floor instead of vanishing.
 _ERROR_FLOOR = 1e-17
+# A signal whose values all stay below this is zero up to round-off: drawn on a fixed axis, not as noise.
+_ROUND_OFF = 1e-10
 
 _ROUTE_STYLES = {"native": ("tab:blue", "-"), "fmu": ("tab:orange", "--"), "openmodelica": ("tab:green", "-.")}
 
@@ -36,6 +40,24 @@ _ROUTE_STYLES = {"native": ("tab:blue", "-"), "fmu": ("tab:orange", "--"), "open
 def _label(result: Result, index: int) -> str:
     """The legend label of a result: its route, else its position."""
     return result.route or f"result {index + 1}"
+
+
+def _axis_label(signal: str, units: Mapping[str, str] | None) -> str:
+    """``signal [unit]``, or the bare signal name when its unit is unknown or empty."""
+    unit = (units or {}).get(signal)
+    return f"{signal} [{unit}]" if unit else signal
+
+
+def _mark_round_off(ax) -> None:
+    """Draw a signal that is zero up to round-off on a fixed axis (-1, 1) and say so."""
+    values = [np.asarray(line.get_ydata(), dtype=float) for line in ax.lines if len(line.get_ydata())]
+    if not values:
+        return
+    peak = max(float(np.max(np.abs(v))) for v in values)
+    if peak <= _ROUND_OFF:
+        ax.set_ylim(-1.0, 1.0)
+        ax.text(0.5, 0.8, f"zero up to round-off (max |value| {peak:.1e})", transform=ax.transAxes,
+                ha="center", fontsize="small")
 
 
 def _reference_at(reference: Reference, signal: str, time: np.ndarray) -> np.ndarray:
@@ -66,6 +88,7 @@ def plot_signals(
     title: str | None = None,
     reference_label: str = "reference",
     dense_time: np.ndarray | None = None,
+    units: Mapping[str, str] | None = None,
 ) -> Path:
     """Overlay *signals* of *results* (one per route) and their errors; save a PNG at *path*.
 
@@ -77,8 +100,10 @@ def plot_signals(
     *dense_time* adds time points to the drawn reference curve (e.g. inside a
     contact shorter than the output interval). Without a reference, the error
     panel shows each further result against the first one, interpolated onto
-    its times. Signals missing in a result are left out of that result's
-    curves and noted in the legend. Returns the path of the PNG.
+    its times; with a single result and no reference there is no error
+    column. *units* maps signal names to units for the axis labels. Signals
+    missing in a result are left out of that result's curves and noted in
+    the legend. Returns the path of the PNG.
     """
     if not results:
         raise ValueError("plot_signals: no results to plot")
@@ -87,10 +112,14 @@ def plot_signals(
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     rows = len(signals)
-    fig, axes = plt.subplots(rows, 2, figsize=(13, 2.6 * rows + 0.8), squeeze=False, sharex=True)
+    with_errors = reference is not None or len(results) > 1
+    cols = 2 if with_errors else 1
+    fig, axes = plt.subplots(rows, cols, figsize=(13 if with_errors else 9, 2.6 * rows + 0.9), squeeze=False,
+                             sharex=True)
     base = results[0]
     for row, signal in enumerate(signals):
-        ax_v, ax_e = axes[row]
+        ax_v = axes[row][0]
+        label_of = _axis_label(signal, units)
         if reference is not None:
             t_ref, y_ref = _reference_curve(reference, signal, results, dense_time)
             ax_v.plot(t_ref, y_ref, color="black", lw=2.8, alpha=0.35, label=reference_label)
@@ -101,6 +130,9 @@ def plot_signals(
                 ax_v.plot([], [], color=color, ls=style, label=f"{label} (missing)")
                 continue
             ax_v.plot(result.time, result[signal], color=color, ls=style, lw=1.2, label=label)
+            if not with_errors:
+                continue
+            ax_e = axes[row][1]
             if reference is not None:
                 err = np.abs(result[signal] - _reference_at(reference, signal, result.time))
                 against = reference_label
@@ -111,19 +143,24 @@ def plot_signals(
                 continue
             ax_e.semilogy(result.time, np.maximum(err, _ERROR_FLOOR), color=color, ls=style, lw=1.0,
                           label=f"{label} vs {against} (max {np.max(err):.2e})")
-        ax_v.set_ylabel(signal)
+        _mark_round_off(ax_v)
+        ax_v.set_ylabel(label_of)
         ax_v.grid(True, alpha=0.3)
-        ax_e.grid(True, which="both", alpha=0.3)
         ax_v.legend(loc="best", fontsize="small")
+        if not with_errors:
+            continue
+        ax_e = axes[row][1]
+        ax_e.grid(True, which="both", alpha=0.3)
         if ax_e.lines:
             ax_e.legend(loc="best", fontsize="small")
-        ax_e.set_ylabel(f"|error| of {signal}")
+        ax_e.set_ylabel(f"|error| of {label_of}")
         worst = max((float(np.max(line.get_ydata())) for line in ax_e.lines), default=0.0)
         if worst > _ERROR_FLOOR:
             # Show twelve decades below the largest error, not down to the floor of exact zeros.
             ax_e.set_ylim(bottom=max(_ERROR_FLOOR, worst * 1e-12) / 2)
-    axes[0][0].set_title("value")
-    axes[0][1].set_title("absolute error (log scale)")
+    if with_errors:
+        axes[0][0].set_title("value")
+        axes[0][1].set_title("absolute error (log scale)")
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(title or base.model or "results")

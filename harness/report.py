@@ -1,12 +1,16 @@
-"""The verification demo: build, simulate both routes, compare with the oracles, report.
+"""The demo: build, simulate both routes, compare with the oracles and each other, report.
 
-:func:`run_demo` takes each model of ``OmniWheels.Verification`` through the
-whole tool chain: it builds the FMU, simulates the model with Rumoca's own
-simulator (route ``native``) and with the FMU (route ``fmu``), compares each
-route with the model's closed-form solution from :mod:`harness.oracles` and
-the two routes with each other, and writes into the output directory
+:func:`run_demo` takes each simulatable model through the whole tool chain:
+it builds the FMU, simulates the model with Rumoca's own simulator (route
+``native``) and with the FMU (route ``fmu``) and compares the two routes.
+Part one, the models of ``OmniWheels.Verification``: each route is also
+compared with the model's closed-form solution from :mod:`harness.oracles`.
+Part two, the examples (every other simulatable model): the signals of
+:mod:`harness.examples` are plotted and the routes compared on them; a
+native route that cannot run the model (a DAE of index above one) is a note,
+not a failure. Written into the output directory:
 
-- ``report.md``: one table row per model, then the details per signal;
+- ``report.md``: a table per part, one row per model, then the details per signal;
 - ``<model>.png``: values and errors of the compared signals (:mod:`harness.plots`);
 - ``results/<model>.<route>.csv``: every route's result (MSL CSV layout).
 
@@ -34,6 +38,7 @@ import traceback
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -41,9 +46,14 @@ from harness import library, native, oracles
 from harness.errors import HarnessError
 from harness.result import Result, compare
 
+if TYPE_CHECKING:
+    from harness.fmu.export import BuildInfo
+    from harness.simulate import EventLog
+
 __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
 
 VERIFICATION_PACKAGE = "OmniWheels.Verification"
+LIBRARY_PREFIX = "OmniWheels."
 ROUTES = ("native", "fmu")
 # csv-compare tolerance of the pass/fail tube (the Modelica Association default).
 TUBE_TOL = 2e-3
@@ -59,7 +69,7 @@ class DemoFailed(HarnessError):
     def __init__(self, report: Path, failed: Sequence[str]) -> None:
         self.report = Path(report)
         self.failed = list(failed)
-        super().__init__(f"{len(self.failed)} model(s) failed the verification demo: "
+        super().__init__(f"{len(self.failed)} model(s) failed the demo: "
                          f"{', '.join(self.failed)}; see {self.report}")
 
 
@@ -75,9 +85,13 @@ class SignalError:
 
 @dataclass
 class ModelReport:
-    """Everything the demo measured for one model."""
+    """Everything the demo measured for one model (``kind`` "verification" or "example").
+
+    ``notes`` are remarks that are no failure (a route that cannot run the model).
+    """
 
     model: str
+    kind: str = "verification"
     states: int | None = None
     event_indicators: int | None = None
     nonlinear_blocks: int | None = None
@@ -89,6 +103,8 @@ class ModelReport:
     vs_routes: list[SignalError] = field(default_factory=list)
     event_errors: dict[str, str] = field(default_factory=dict)
     failures: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    model_time: float | None = None
     plot: Path | None = None
 
     @property
@@ -190,39 +206,104 @@ def _dense_contact_times(contacts: list[tuple[float, float]], t0: float, t1: flo
     return t[(t >= t0) & (t <= t1)]
 
 
-def _run_model(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
-    """Build, simulate, compare, write CSV and PNG for one model; failures go into the report."""
+def _build(rep: ModelReport) -> BuildInfo | None:
+    """Build (or fetch) the FMU of ``rep.model`` into the report; the BuildInfo, or None on failure."""
     from harness import fmu as fmu_route
-    from harness import simulate
-    from harness.plots import plot_signals
 
-    rep = ModelReport(model)
     try:
         t = time.perf_counter()
-        info = fmu_route.build_fmu(model)
-        rep.build_seconds = info.seconds if info.cached else time.perf_counter() - t
-        rep.cached, rep.states = info.cached, info.states
-        rep.event_indicators, rep.nonlinear_blocks = info.event_indicators, info.nonlinear_blocks
+        info = fmu_route.build_fmu(rep.model)
     except HarnessError as exc:
         rep.failures.append(f"build: {exc}")
+        return None
+    rep.build_seconds = info.seconds if info.cached else time.perf_counter() - t
+    rep.cached, rep.states = info.cached, info.states
+    rep.event_indicators, rep.nonlinear_blocks = info.event_indicators, info.nonlinear_blocks
+    return info
 
-    fmu_events = simulate.EventLog()
+
+def _simulate_routes(rep: ModelReport, built: bool, out_dir: Path, tolerance: float | None,
+                     fmu_events: EventLog | None = None, *, native_refusal_is_note: bool = False) -> None:
+    """Run both routes into the report and write their CSVs.
+
+    The FMU route runs only when the build succeeded (its failure is already
+    reported). With *native_refusal_is_note*, a native-route error becomes a
+    note ("native: not run — ...") instead of a failure.
+    """
+    from harness import simulate
+
+    model = rep.model
     runs: dict[str, Callable[[], Result]] = {
         "native": lambda: native.simulate(model, tolerance=tolerance),
         "fmu": lambda: simulate.simulate_model(model, tolerance=tolerance, events=fmu_events),
     }
     for route in ROUTES:
-        if route == "fmu" and rep.build_seconds is None:
-            continue  # the build failure is already reported
+        if route == "fmu" and not built:
+            continue
         try:
             t = time.perf_counter()
             result = runs[route]()
             rep.sim_seconds[route] = time.perf_counter() - t
         except HarnessError as exc:
-            rep.failures.append(f"{route}: {exc}")
+            if route == "native" and native_refusal_is_note:
+                detail = getattr(exc, "detail", None) or str(exc)
+                rep.notes.append(f"native: not run — {detail.strip().splitlines()[0]}")
+            else:
+                rep.failures.append(f"{route}: {exc}")
             continue
         rep.results[route] = result
         result.to_csv(out_dir / "results" / f"{model}.{route}.csv")
+
+
+def _compare_both_routes(rep: ModelReport, names: Sequence[str] | None) -> None:
+    """fmu against native on *names* (None: every signal both have) into ``rep.vs_routes``, if both ran."""
+    if not set(ROUTES) <= set(rep.results):
+        return
+    a, b = rep.results["native"], rep.results["fmu"]
+    try:
+        rep.vs_routes = compare_routes(a, b, names if names is not None else [n for n in a.names if n in b])
+    except ValueError as exc:
+        rep.failures.append(f"native vs fmu: {exc}")
+
+
+def _units(info: BuildInfo | None, signals: Sequence[str]) -> dict[str, str]:
+    """Units of *signals* from the FMU's model description (empty when there is no FMU)."""
+    if info is None:
+        return {}
+    from fmpy import read_model_description
+
+    wanted = set(signals)
+    return {v.name: v.unit for v in read_model_description(str(info.fmu)).modelVariables
+            if v.name in wanted and getattr(v, "unit", None)}
+
+
+def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: BuildInfo | None, title: str,
+          reference=None, **options) -> None:
+    """Plot *signals* of every route's result into ``<out_dir>/<model>.png``; failures go into the report.
+
+    *reference* and *options* (``reference_label``, ``dense_time``) are passed on to
+    :func:`harness.plots.plot_signals`; without a reference the routes are drawn against each other.
+    """
+    from harness.plots import plot_signals
+
+    if not rep.results or not signals:
+        return
+    try:
+        rep.plot = plot_signals(list(rep.results.values()), list(signals), reference,
+                                out_dir / f"{rep.model}.png", title=title, units=_units(info, signals),
+                                **options)
+    except (KeyError, ValueError) as exc:
+        rep.failures.append(f"plot: {exc}")
+
+
+def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
+    """Verification model: build, simulate, compare with the oracle, write CSV and PNG."""
+    from harness import simulate
+
+    rep = ModelReport(model)
+    info = _build(rep)
+    fmu_events = simulate.EventLog()
+    _simulate_routes(rep, info is not None, out_dir, tolerance, fmu_events)
 
     oracle_fn = oracles.ORACLES.get(model)
     if oracle_fn is None:
@@ -252,20 +333,42 @@ def _run_model(model: str, out_dir: Path, tolerance: float | None) -> ModelRepor
                 rep.event_errors[route] = summary
                 if failure:
                     rep.failures.append(failure)
-    if set(ROUTES) <= set(rep.results):
-        a, b = rep.results["native"], rep.results["fmu"]
-        names = list(oracle(np.zeros(1))) if oracle is not None else [n for n in a.names if n in b]
-        try:
-            rep.vs_routes = compare_routes(a, b, names)
-        except ValueError as exc:
-            rep.failures.append(f"native vs fmu: {exc}")
-    if rep.results and signals:
-        try:
-            rep.plot = plot_signals(list(rep.results.values()), list(signals), oracle,
-                                    out_dir / f"{model}.png", title=model, reference_label="oracle",
-                                    dense_time=dense)
-        except (KeyError, ValueError) as exc:
-            rep.failures.append(f"plot: {exc}")
+    _compare_both_routes(rep, list(oracle(np.zeros(1))) if oracle is not None else None)
+    _plot(rep, out_dir, signals, info, model, reference=oracle, reference_label="oracle", dense_time=dense)
+    return rep
+
+
+def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
+    """Example model: build, simulate both routes, compare them on the plotted signals, write CSV and PNG.
+
+    A native-route error is a note (the native simulator reduces no DAE index,
+    so rigs with a prescribed carrier cannot run there); an FMU-route error,
+    or a signal of :data:`harness.examples.EXAMPLE_SIGNALS` missing in the FMU
+    result, is a failure.
+    """
+    from harness import examples
+    from harness.fmu.export import read_resource
+
+    rep = ModelReport(model, kind="example")
+    exp = native.experiment_of(model)
+    rep.model_time = exp.stop_time - exp.start_time
+    info = _build(rep)
+    _simulate_routes(rep, info is not None, out_dir, tolerance, native_refusal_is_note=True)
+    states = (read_resource(info.fmu) or {}).get("states", []) if info is not None else []
+    signals = examples.signals_of(model, states)
+    fmu_result = rep.results.get("fmu")
+    if fmu_result is not None:
+        missing = [s for s in signals if s not in fmu_result]
+        if missing:
+            rep.failures.append(f"plot: no signal(s) {', '.join(missing)} in the fmu result "
+                                "(see harness.examples.EXAMPLE_SIGNALS)")
+            signals = tuple(s for s in signals if s in fmu_result)
+    _compare_both_routes(rep, signals)
+    description = library.get_class(model).description
+    title = f"{model}\n{description}" if description else model
+    if "native" not in rep.results and rep.notes:
+        title += "\n(fmu route only; native route not run)"
+    _plot(rep, out_dir, signals, info, title)
     return rep
 
 
@@ -287,15 +390,42 @@ def _worst(errors: list[SignalError] | None) -> float | None:
 
 
 def _short(model: str) -> str:
-    """The model name without the package prefix."""
-    return model.removeprefix(VERIFICATION_PACKAGE + ".")
+    """The model name without the Verification package (or the library) prefix."""
+    return model.removeprefix(VERIFICATION_PACKAGE + ".").removeprefix(LIBRARY_PREFIX)
 
 
-def _markdown(reports: list[ModelReport], tolerance: float | None, seconds: float) -> str:
-    """The text of report.md."""
+def _status(r: ModelReport) -> str:
+    """The status cell of a model."""
+    return "ok" if r.ok else "**FAIL**"
+
+
+def _build_cell(r: ModelReport) -> str:
+    """Build time, marked when the FMU came from the cache."""
+    return _num(r.build_seconds, ".2f") + (" (cached)" if r.cached else "")
+
+
+def _fmu_cell(r: ModelReport) -> str:
+    """FMU simulation time with its real-time factor (model time / wall time)."""
+    wall = r.sim_seconds.get("fmu")
+    cell = _num(wall, ".3f")
+    if wall and r.model_time:
+        cell += f" ({r.model_time / wall:.3g}× real time)"
+    return cell
+
+
+def _native_cell(r: ModelReport) -> str:
+    """Native simulation time, else the note why it did not run."""
+    if "native" in r.sim_seconds:
+        return _num(r.sim_seconds["native"], ".3f")
+    notes = [n for n in r.notes if n.startswith("native:")]
+    return notes[0].removeprefix("native: ") if notes else "–"
+
+
+def _verification_table(reports: list[ModelReport], tolerance: float | None) -> list[str]:
+    """Part 1 of report.md: the verification models against their oracles."""
     tol = "the experiment annotation's" if tolerance is None else f"{tolerance:g}"
     lines = [
-        "# OmniWheels verification demo",
+        "## Verification models",
         "",
         f"Tolerance: {tol}. Errors are the largest `|result - oracle|` over a model's signals, "
         "relative to each signal's peak `max|oracle|` (details per signal below). "
@@ -307,52 +437,106 @@ def _markdown(reports: list[ModelReport], tolerance: float | None, seconds: floa
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in reports:
-        build = _num(r.build_seconds, ".2f") + (" (cached)" if r.cached else "")
         lines.append(
             f"| {_short(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
-            f"| {_num(r.nonlinear_blocks, 'd')} | {build} | {_num(r.sim_seconds.get('native'), '.3f')} "
+            f"| {_num(r.nonlinear_blocks, 'd')} | {_build_cell(r)} | {_num(r.sim_seconds.get('native'), '.3f')} "
             f"| {_num(r.sim_seconds.get('fmu'), '.3f')} | {_num(_worst(r.vs_oracle.get('native')), '.2e')} "
             f"| {_num(_worst(r.vs_oracle.get('fmu')), '.2e')} | {_num(_worst(r.vs_routes), '.2e')} "
-            f"| {'ok' if r.ok else '**FAIL**'} |"
+            f"| {_status(r)} |"
         )
-    lines += ["", f"{sum(r.ok for r in reports)} of {len(reports)} models ok; total {seconds:.1f} s.", ""]
+    return lines
+
+
+def _example_table(reports: list[ModelReport], tolerance: float | None) -> list[str]:
+    """Part 2 of report.md: the library's examples, FMU route against the native route."""
+    tol = "the experiment annotation's" if tolerance is None else f"{tolerance:g}"
+    lines = [
+        "## Examples",
+        "",
+        f"Tolerance: {tol}. The examples have no closed form: each is simulated on the FMU route and, "
+        "where Rumoca's own simulator can run it, on the native route (it reduces no DAE index, so a "
+        "wheel on a prescribed carrier does not run there: a note, not a failure). *native vs fmu* is "
+        "the largest difference of the plotted signals at the output points both routes have (event "
+        "instants excluded), relative to each signal's peak. Real-time factor = model time / wall time.",
+        "",
+        "| model | states | event indicators | build s | fmu s | native s | native vs fmu | status |",
+        "|---|---:|---:|---:|---:|---|---:|---|",
+    ]
     for r in reports:
-        lines += [f"## {r.model}", ""]
-        if r.plot is not None:
-            lines += [f"![{_short(r.model)}]({r.plot.name})", ""]
-        if r.vs_oracle or r.vs_routes:
-            lines += ["| signal | comparison | max abs error | max rel error | at t [s] |",
-                      "|---|---|---:|---:|---:|"]
-            rows = [(f"{route} vs oracle", e) for route, errs in r.vs_oracle.items() for e in errs]
-            rows += [("fmu vs native", e) for e in r.vs_routes]
-            for what, e in sorted(rows, key=lambda row: row[1].signal):
-                lines.append(f"| `{e.signal}` | {what} | {e.max_abs:.3e} | {e.max_rel:.3e} | {e.t_worst:.6g} |")
-            lines.append("")
-        for route, summary in r.event_errors.items():
-            lines.append(f"- events, {route}: {summary}")
-        for route in ROUTES:
-            if route in r.results:
-                lines.append(f"- result: [`results/{r.model}.{route}.csv`](results/{r.model}.{route}.csv)")
-        if r.failures:
-            lines += ["", "Failures:", ""]
-            lines += ["```", *r.failures, "```"]
+        lines.append(
+            f"| {_short(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
+            f"| {_build_cell(r)} | {_fmu_cell(r)} | {_native_cell(r)} "
+            f"| {_num(_worst(r.vs_routes), '.2e')} | {_status(r)} |"
+        )
+    return lines
+
+
+def _details(r: ModelReport) -> list[str]:
+    """The section of one model: plot, errors per signal, events, result files, notes, failures."""
+    lines = [f"### {r.model}", ""]
+    if r.plot is not None:
+        lines += [f"![{_short(r.model)}]({r.plot.name})", ""]
+    if r.vs_oracle or r.vs_routes:
+        lines += ["| signal | comparison | max abs error | max rel error | at t [s] |",
+                  "|---|---|---:|---:|---:|"]
+        rows = [(f"{route} vs oracle", e) for route, errs in r.vs_oracle.items() for e in errs]
+        rows += [("fmu vs native", e) for e in r.vs_routes]
+        for what, e in sorted(rows, key=lambda row: row[1].signal):
+            lines.append(f"| `{e.signal}` | {what} | {e.max_abs:.3e} | {e.max_rel:.3e} | {e.t_worst:.6g} |")
         lines.append("")
+    for route, summary in r.event_errors.items():
+        lines.append(f"- events, {route}: {summary}")
+    for route in ROUTES:
+        if route in r.results:
+            lines.append(f"- result: [`results/{r.model}.{route}.csv`](results/{r.model}.{route}.csv)")
+    for note in r.notes:
+        lines.append(f"- {note}")
+    if r.failures:
+        lines += ["", "Failures:", ""]
+        lines += ["```", *r.failures, "```"]
+    lines.append("")
+    return lines
+
+
+def _markdown(reports: list[ModelReport], tolerance: float | None, seconds: float) -> str:
+    """The text of report.md: a table per part (verification, examples), then each model's details."""
+    lines = ["# OmniWheels demo", ""]
+    parts = [("verification", _verification_table), ("example", _example_table)]
+    for kind, table in parts:
+        part = [r for r in reports if r.kind == kind]
+        if part:
+            lines += table(part, tolerance)
+            lines.append("")
+    lines += [f"{sum(r.ok for r in reports)} of {len(reports)} models ok; total {seconds:.1f} s.", ""]
+    for kind, _ in parts:
+        for r in reports:
+            if r.kind == kind:
+                lines += _details(r)
     return "\n".join(lines)
 
 
+def _is_verification(model: str) -> bool:
+    """True for a model of the Verification package (checked against an oracle)."""
+    return model.startswith(VERIFICATION_PACKAGE + ".")
+
+
 def _default_models() -> list[str]:
-    """The simulatable models of the Verification package, in library order."""
-    return [c.name for c in library.simulatable_models() if c.name.startswith(VERIFICATION_PACKAGE + ".")]
+    """The simulatable models: Verification first, then every other (the examples), in library order."""
+    names = [c.name for c in library.simulatable_models()]
+    return [n for n in names if _is_verification(n)] + [n for n in names if not _is_verification(n)]
 
 
 def run_demo(out_dir: Path, models: list[str] | None = None, *, tolerance: float | None = None) -> Path:
-    """Run the verification demo into *out_dir* and return the path of ``report.md``.
+    """Run the demo into *out_dir* and return the path of ``report.md``.
 
-    *models* defaults to every simulatable model of ``OmniWheels.Verification``;
-    *tolerance* to each model's experiment annotation. Prints one progress
-    line per model. Raises :class:`DemoFailed` (a HarnessError) after writing
-    the report when any model failed; an unexpected exception in one model is
-    recorded as that model's failure too, so the others still run.
+    *models* defaults to every simulatable model: those of
+    ``OmniWheels.Verification`` are checked against their oracles, every
+    other one is run as an example (both routes, compared with each other).
+    *tolerance* defaults to each model's experiment annotation. Prints one
+    progress line per model. Raises :class:`DemoFailed` (a HarnessError)
+    after writing the report when any model failed; an unexpected exception
+    in one model is recorded as that model's failure too, so the others
+    still run.
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -361,13 +545,17 @@ def run_demo(out_dir: Path, models: list[str] | None = None, *, tolerance: float
     start = time.perf_counter()
     for i, model in enumerate(names, start=1):
         print(f"[{i}/{len(names)}] {model} ...", end=" ", flush=True)
+        kind, run = ("verification", _run_verification) if _is_verification(model) else ("example", _run_example)
         try:
-            rep = _run_model(model, out_dir, tolerance)
+            rep = run(model, out_dir, tolerance)
         except Exception as exc:  # noqa: BLE001 - one broken model must not hide the others
-            rep = ModelReport(model)
+            rep = ModelReport(model, kind=kind)
             rep.failures.append(f"unexpected {type(exc).__name__}: {exc}\n{traceback.format_exc()}")
         reports.append(rep)
-        print("ok" if rep.ok else f"FAILED ({rep.failures[0].splitlines()[0]})", flush=True)
+        if not rep.ok:
+            print(f"FAILED ({rep.failures[0].splitlines()[0]})", flush=True)
+        else:
+            print("ok" + ("".join(f" ({n.split(' — ')[0]})" for n in rep.notes)), flush=True)
     path = out_dir / "report.md"
     path.write_text(_markdown(reports, tolerance, time.perf_counter() - start), encoding="utf-8")
     failed = [r.model for r in reports if not r.ok]
