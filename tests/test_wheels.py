@@ -141,3 +141,18 @@ def test_bad_wheel_input_stops_with_the_parameter_named(case: str) -> None:
     with pytest.raises(SimulationError, match="assertion failed at t = 0") as info:
         simulate_model(model, params=params)
     assert message in str(info.value)
+
+
+def test_swapping_the_wheel_type_takes_one_redeclare() -> None:
+    """CoastingComparison holds the coasting rig twice, the second with the IndividualRollerWheel redeclared."""
+    both = simulate_model("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-8)
+    alone = simulate_model(COASTING, tolerance=1e-8)
+    # the untouched copy behaves exactly as the rig on its own
+    np.testing.assert_allclose(np.interp(alone.time, both.time, both["singleRoller.kineticEnergy"]),
+                               alone["kineticEnergy"], rtol=1e-6)
+    # the redeclared copy really carries rollers, and coasts down from the same start
+    spins = [n for n in both.names if n.startswith("individualRollers.wheel.w[")]
+    assert len(spins) == 8  # one spin state per roller
+    energy = both["individualRollers.kineticEnergy"]
+    assert energy[0] == pytest.approx(alone["kineticEnergy"][0], rel=1e-12)
+    assert energy[-1] < 0.9 * energy[0]

@@ -1,0 +1,31 @@
+within OmniWheels.Wheels.Examples;
+model CoastingComparison
+  "The coasting rig twice: once with the single-roller wheel, once with the individual-roller wheel swapped in"
+  extends OmniWheels.Icons.Example;
+
+  OmniWheels.Wheels.Examples.CoastingOmniWheel singleRoller "With the default SingleRollerWheel"
+    annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+  // Swapping the wheel takes one redeclare; the declaration's modifiers are
+  // not inherited by a redeclared component, so they are restated.
+  OmniWheels.Wheels.Examples.CoastingOmniWheel individualRollers(
+    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel(
+      nRollers=8, dBearing=0.01, omega(start=10, fixed=true), phi(start=0, fixed=true)))
+    "With an IndividualRollerWheel of 8 rollers"
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+
+  annotation (
+    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
+    Documentation(info="<html>
+<p>
+Shows that the two omnidirectional wheels replace each other: the same rig
+(<a href=\"modelica://OmniWheels.Wheels.Examples.CoastingOmniWheel\">CoastingOmniWheel</a>)
+runs once as it is and once with
+<code>redeclare IndividualRollerWheel wheel(...)</code>. Plot
+<code>singleRoller.kineticEnergy</code> and
+<code>individualRollers.kineticEnergy</code>: the individual-roller wheel also
+loses energy to its rollers' bearing friction and rolling resistance, and its
+hand-overs show as small steps; <code>*.body.v[2]</code> shows how fast each
+wheel stops the mass's motion across its free-rolling direction.
+</p>
+</html>"));
+end CoastingComparison;
