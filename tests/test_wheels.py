@@ -156,3 +156,11 @@ def test_swapping_the_wheel_type_takes_one_redeclare() -> None:
     energy = both["individualRollers.kineticEnergy"]
     assert energy[0] == pytest.approx(alone["kineticEnergy"][0], rel=1e-12)
     assert energy[-1] < 0.9 * energy[0]
+
+
+@pytest.mark.parametrize("torque", [0.5, -0.2], ids=["forward", "backward"])
+def test_torque_drive_spins_a_lifted_wheel_against_bearing_friction(torque: float) -> None:
+    r = simulate_model("OmniWheels.Wheels.Examples.LiftedWheelSpinUp", params={"torque": torque}, tolerance=1e-9)
+    J, d = 0.02, 0.05
+    np.testing.assert_allclose(r["wheel.omega"], torque / d * (1 - np.exp(-d * r.time / J)), atol=1e-7)
+    assert np.max(np.abs(r["wheel.fGround[3]"])) == 0.0  # clear of the ground
