@@ -26,6 +26,9 @@ EXAMPLE_SIGNALS: dict[str, tuple[str, ...]] = {
     _TIRE + "TireSlipStep": ("sxSet", "tire.fx", "tire.deflectionX.e"),
     _TIRE + "TireLiftOff": ("tire.fz", "tire.fx", "tire.fy", "tire.p"),
     _WHEEL_RIG + "CoastingOmniWheel": ("kineticEnergy", "body.v[1]", "body.v[2]", "wheel.omega"),
+    _WHEEL_RIG + "CoastingComparison": ("singleRoller.kineticEnergy", "individualRollers.kineticEnergy",
+                                        "singleRoller.body.v[2]", "individualRollers.body.v[2]"),
+    _WHEEL_RIG + "LiftedWheelSpinUp": ("wheel.omega", "drive.tauRef", "wheel.fGround[3]"),
     _WHEEL_RIG + "RegularWheelOnRig": ("wheel.tire.fx", "wheel.tire.fy", "wheel.tire.fz", "drive.tau"),
     _WHEEL_RIG + "SingleRollerWheelOnRig": ("wheel.fFw", "wheel.fR", "wheel.tire.fz", "drive.tau"),
     # Hub force in world axes (fGround[3] is the normal load) and along the roller / rolling axes.
