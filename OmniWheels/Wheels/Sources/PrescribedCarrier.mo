@@ -21,9 +21,11 @@ model PrescribedCarrier
 
 equation
   assert(rampTime >= 0, "rampTime = " + String(rampTime) + " s is invalid: it must be >= 0");
+  // Written out rather than through a function, so that a tool reducing the
+  // index (the wheel differentiates carrier.r_0) needs no derivative annotation.
   v = velocity*(if time < rampTime then time/rampTime else 1);
-  carrier.r_0 = {position0[1] + velocity[1]*pathFactor(time, rampTime),
-                 position0[2] + velocity[2]*pathFactor(time, rampTime), height};
+  carrier.r_0[1:2] = position0 + velocity*(if time < rampTime then time^2/(2*rampTime) else time - rampTime/2);
+  carrier.r_0[3] = height;
   carrier.angles = {yaw, 0, 0};
 
   annotation (
