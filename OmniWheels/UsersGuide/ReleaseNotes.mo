@@ -14,8 +14,16 @@ class ReleaseNotes "Release notes"
 <li><code>Verification</code> models with closed-form solutions: an inertia
 under constant torque, a planar spring-damper, a nonlinear algebraic loop, a
 bouncing ball and a short contact.</li>
-<li>Empty packages <code>Tires</code>, <code>Wheels</code>,
-<code>Platforms</code> and <code>Examples</code>, to be filled.</li>
+<li><code>Tires</code>: the Rill/TMeasy tire (characteristic curve, two load
+tables with the quadratic interpolation of eq. (3), combined slip, first-order
+deflection dynamics, compliant vertical contact) and its test rigs.</li>
+<li><code>Interfaces.Carrier</code>: a balanced 3D carrier connector (position,
+yaw-pitch-roll angles, cut-force and cut-torque in world axes).</li>
+<li><code>Wheels</code>: a regular wheel, the single-roller and the
+individual-roller omnidirectional wheels on a common interface, ideal speed
+and torque drives, prescribed and free carriers, test rigs.</li>
+<li>Empty packages <code>Platforms</code> and <code>Examples</code>, to be
+filled.</li>
 </ul>
 </html>"));
 end ReleaseNotes;
