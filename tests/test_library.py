@@ -10,7 +10,7 @@ import pytest
 
 from harness import library
 from harness.errors import HarnessError, UnknownModelError
-from harness.mo_scan import Experiment, parse_experiment, scan_source
+from harness.mo_scan import Experiment, mask, parse_experiment, scan_source
 
 KNOWN = {
     "OmniWheels": "package",
@@ -267,3 +267,36 @@ def test_source_hash_tracks_changes(tmp_path: Path) -> None:
     assert library.source_hash(copy) == library.source_hash()
     (copy / "package.order").write_text((copy / "package.order").read_text() + "\n", encoding="utf-8")
     assert library.source_hash(copy) != library.source_hash()
+
+
+EXAMPLES = [c for c in library.find_classes()
+            if c.kind == "model" and not c.partial and (".Examples." in c.name or ".Verification." in c.name)
+            and ".Components." not in c.name and ".BaseClasses." not in c.name]
+
+
+@pytest.mark.parametrize("cls", EXAMPLES, ids=[c.name for c in EXAMPLES])
+def test_example_has_a_complete_experiment_annotation(cls) -> None:
+    """As the MSL's examples: StopTime, Interval and Tolerance, so results are reproducible."""
+    exp = cls.experiment
+    assert exp is not None, f"{cls.name} has no experiment annotation"
+    assert exp.interval is not None and exp.tolerance is not None, f"{cls.name}: give Interval and Tolerance"
+    assert exp.stop_time > exp.start_time
+
+
+def _untyped_real_parameters(path: Path) -> list[str]:
+    """Declarations ``parameter Real x`` without a unit (dimensionless ones must say unit="1")."""
+    text = mask(path.read_text(encoding="utf-8"))
+    found = []
+    for m in re.finditer(r"\bparameter\s+Real\s+(\w+)\s*(\([^;]*?\))?", text):
+        modifiers = m.group(2) or ""
+        if "unit" not in modifiers:
+            found.append(m.group(1))
+    return found
+
+
+MO_FILES = sorted(library.LIBRARY_ROOT.rglob("*.mo"))
+
+
+@pytest.mark.parametrize("path", MO_FILES, ids=[p.relative_to(library.LIBRARY_ROOT).as_posix() for p in MO_FILES])
+def test_real_parameters_carry_units(path: Path) -> None:
+    assert _untyped_real_parameters(path) == [], "use a type from OmniWheels.Units or give unit=\"1\""

@@ -2,9 +2,9 @@ within OmniWheels.Tires.Examples;
 model LoadInterpolation "Figure 5: eq. (3), a tire parameter over the vertical load"
   extends OmniWheels.Icons.Example;
   parameter Units.Force FzNom = 3000 "Nominal load" annotation (Dialog(group="Load tables"));
-  parameter Real atNom = 50000 "Parameter value at FzNom (default: dF0x of Table 1, in N)"
+  parameter Units.Force atNom = 50000 "Value at FzNom of the load-dependent force parameter (default: dF0x of Table 1)"
     annotation (Dialog(group="Load tables"));
-  parameter Real atTwiceNom = 83000 "Parameter value at 2*FzNom (default: dF0x of TireData, in N)"
+  parameter Units.Force atTwiceNom = 83000 "Value at 2*FzNom of the load-dependent force parameter (default: dF0x of TireData)"
     annotation (Dialog(group="Load tables"));
   parameter Real FzRate(unit="N/s") = 3000 "Load rate of the sweep" annotation (Dialog(group="Sweep"));
   Units.Force Fz "Vertical load";
