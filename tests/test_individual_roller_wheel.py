@@ -1,0 +1,614 @@
+"""The individual-roller wheel (issue 4, paper section 2.3.1) against geometry and closed forms.
+
+Oracles, all written here or in :mod:`harness.tmeasy` independently of the Modelica code:
+
+- the roller profile: rolling radius ``R_eff(beta) = (R - rho)*cos(beta) + rho`` on the sector
+  ``|beta| < pi/n``, so on the rig (wheel centre at a fixed height) the load of the roller in
+  contact is ``cz*(R_eff(beta) - h) - dz*(R - rho)*omega*sin(beta)``, periodic at
+  ``n*omega/(2*pi)``; its Fourier coefficient is computed from that formula;
+- the hand-over times: the hub angle is prescribed, so the instants at which a spoke is at
+  ``|beta| = pi/n`` follow from the rig's speed ramp in closed form;
+- an independent integration: the wheel's equations (geometry, contact, two TMeasy directions
+  with the first-order dynamics of eq. 2, roller spin) written out in NumPy for the level rig
+  and integrated with SciPy's Radau, piecewise between the hand-overs with a bounded step;
+- the SingleRollerWheel on the same rig, for the revolution-averaged force.
+
+The rigs differentiate the prescribed carrier position, which Rumoca's own simulator does not
+reduce; they run on the FMU route.  The native route runs the wheel on a free carried mass
+(``CoastingOmniWheel`` with the wheel redeclared, written into a copy of the library).
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from harness import native
+from harness.errors import SimulationError
+from harness.simulate import EventLog, simulate_model
+from harness.tmeasy import X_2NOM, X_NOM, Y_2NOM, Y_NOM, FZ_NOM, line_through, quadratic_through
+
+IRW_RIG = "OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig"
+SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
+R, HEIGHT, RAMP = 0.1, 0.095, 0.5  # PartialWheelRig defaults
+MECANUM = math.pi / 4
+
+# IndividualRollerWheel defaults (the oracle restates them; a changed default must change here too).
+R0 = 0.75 * R
+J_ROLLER, D_ROLLER, F_RR = 1.5e-5, 1e-5, 0.005
+CX = CY = 1e7
+DX = DY = 1500.0
+CZ, DZ, V_NUM = 2e5, 500.0, 0.01
+D_MIN = 1.0  # FirstOrderDeflection's lower bound of k + d
+
+
+@dataclass(frozen=True)
+class Case:
+    n: int = 8
+    delta: float = MECANUM
+    rho: float = 0.09  # profileRadius
+    speed: float = 1.0
+    spin: float = 11.0
+    travel: float = 0.0
+
+    def params(self) -> dict[str, float]:
+        """Rig parameters; nRollers is structural and chosen by the model (see :func:`rig_model`)."""
+        return {"rollerAngle": self.delta, "profileRadius": self.rho,
+                "speed": self.speed, "spin": self.spin, "travelAngle": self.travel}
+
+    def srw_params(self) -> dict[str, float]:
+        return {"rollerAngle": self.delta, "speed": self.speed, "spin": self.spin, "travelAngle": self.travel}
+
+
+# --- closed forms ----------------------------------------------------------------------------
+
+
+def hub_angle(t, spin: float):
+    """phi(t) of the rig: the spin ramps linearly from 0 to ``spin`` in RAMP seconds."""
+    t = np.asarray(t, dtype=float)
+    return spin * np.where(t < RAMP, t * t / (2 * RAMP), t - RAMP / 2)
+
+
+def time_of_hub_angle(phi: float, spin: float) -> float:
+    """Inverse of :func:`hub_angle`."""
+    if phi < spin * RAMP / 2:
+        return math.sqrt(2 * RAMP * phi / spin)
+    return phi / spin + RAMP / 2
+
+
+def handover_times(n: int, spin: float, t_end: float) -> np.ndarray:
+    """Instants at which some spoke is at beta = +-pi/n: alpha_i = phi + 2*pi*i/n = pi +- pi/n."""
+    # Spoke i is at alpha = pi + pi/n (leaving) when phi = pi + pi/n - 2*pi*i/n (mod 2*pi); all such
+    # phi form the lattice pi + pi/n + 2*pi*k/n, k integer.
+    pitch = 2 * math.pi / n
+    first = (math.pi + math.pi / n) % pitch
+    out = []
+    phi = first if first > 0 else pitch
+    while True:
+        t = time_of_hub_angle(phi, spin)
+        if t > t_end:
+            return np.asarray(out)
+        out.append(t)
+        phi += pitch
+
+
+def load_closed_form(beta, case: Case):
+    """Normal load of the roller in contact at spoke angle beta, wheel centre at HEIGHT, hub at full spin."""
+    e = R - case.rho
+    return CZ * (e * np.cos(beta) + case.rho - HEIGHT) - DZ * e * case.spin * np.sin(beta)
+
+
+def ripple_height(case: Case) -> float:
+    return (R - case.rho) * (1 - math.cos(math.pi / case.n))
+
+
+def beta_in_contact(t, case: Case):
+    """Spoke angle from the downward direction of the roller in contact, in [-pi/n, pi/n)."""
+    pitch = 2 * math.pi / case.n
+    # alpha_i - pi = phi + 2*pi*i/n - pi; the roller in contact is the one with it nearest 0.
+    x = hub_angle(t, case.spin) - math.pi + pitch / 2
+    return np.mod(x, pitch) - pitch / 2
+
+
+def load_at(t, case: Case):
+    """Closed-form load of the rig at times t (full spin)."""
+    return load_closed_form(beta_in_contact(t, case), case)
+
+
+def fundamental_of_closed_form(case: Case) -> float:
+    """Amplitude of the roller-passing harmonic of the closed-form load (continuous Fourier coefficient)."""
+    m = 20000
+    beta = -math.pi / case.n + 2 * math.pi / case.n * (np.arange(m) + 0.5) / m
+    f = load_closed_form(beta, case)
+    return 2 * abs(np.mean(f * np.exp(-1j * 2 * math.pi * (np.arange(m) + 0.5) / m)))
+
+
+# --- the wheel's equations in NumPy (level rig, yaw 0) -----------------------------------------
+
+
+def _secant(s, dF0, sM, FM, sS, FS):
+    """F(s)/s of the TMeasy curve, vectorised; 0 without load."""
+    a = np.abs(s)
+    safe_sM = np.where(sM > 0, sM, 1.0)
+    safe_FM = np.where(FM > 0, FM, 1.0)
+    sigma = a / safe_sM
+    rise = dF0 / (1 + sigma * (sigma + dF0 * safe_sM / safe_FM - 2))
+    sig2 = (a - sM) / (sS - sM)
+    fall = (FM - (FM - FS) * sig2 * sig2 * (3 - 2 * sig2)) / np.where(a > 0, a, 1.0)
+    slide = FS / np.where(a > 0, a, 1.0)
+    g = np.where(a <= sM, rise, np.where(a < sS, fall, slide))
+    return np.where((FM <= 0) | (dF0 <= 0), 0.0, g)
+
+
+def _curve(Fz, nom, twice):
+    Fz = np.maximum(Fz, 0.0)
+    return (quadratic_through(Fz, FZ_NOM, nom.dF0, twice.dF0), line_through(Fz, FZ_NOM, nom.sM, twice.sM),
+            quadratic_through(Fz, FZ_NOM, nom.FM, twice.FM), line_through(Fz, FZ_NOM, nom.sS, twice.sS),
+            quadratic_through(Fz, FZ_NOM, nom.FS, twice.FS))
+
+
+def _deflection(e, vslip, vroll, Fz, nom, twice, c, d):
+    g = _secant(-vslip / (vroll + V_NUM), *_curve(Fz, nom, twice))
+    k = g / (vroll + V_NUM)
+    de = -(k * vslip + c * e) / np.maximum(k + d, D_MIN)
+    return de, c * e + d * de
+
+
+class Reference:
+    """IndividualRollerWheel on the level rig, written out from the documented equations."""
+
+    def __init__(self, case: Case):
+        self.c = case
+        self.i = np.arange(1, case.n + 1)
+
+    def motion(self, t: float):
+        ramp = min(t / RAMP, 1.0)
+        v = self.c.speed * ramp * np.array([math.cos(self.c.travel), math.sin(self.c.travel)])
+        return v, self.c.spin * ramp, float(hub_angle(t, self.c.spin))
+
+    def contact(self, t: float, x: np.ndarray):
+        c, n = self.c, self.c.n
+        w, e_ax, e_rl = x[:n], x[n:2 * n], x[2 * n:]
+        v, omega, phi = self.motion(t)
+        alpha = phi + 2 * math.pi * self.i / n
+        ecc = R - c.rho
+        cos_beta = -np.cos(alpha)
+        p = c.rho - (HEIGHT + ecc * np.cos(alpha))
+        p_dot = ecc * omega * np.sin(alpha)
+        touching = np.minimum(cos_beta - math.cos(math.pi / n), p / R) > 0
+        fz = np.where(touching, np.maximum(CZ * p + DZ * p_dot, 0.0), 0.0)
+        lever = c.rho - np.maximum(p, 0.0) / 3
+        q3 = ecc * np.cos(alpha) - lever  # contact point below the centre (q1 = ecc*sin(alpha) has no effect)
+        a1, a2 = -math.cos(c.delta) * np.cos(alpha), math.sin(c.delta) * np.ones(n)
+        norm = np.sqrt(a1 ** 2 + a2 ** 2 + 1e-18)
+        yr1, yr2 = a1 / norm, a2 / norm
+        xr1, xr2 = yr2, -yr1
+        r_hub = -q3
+        r_roll = (R - R0) - c.rho * (1 - np.maximum(cos_beta, math.cos(math.pi / n))) - np.maximum(p, 0.0) / 3
+        vs1, vs2 = v[0] + omega * q3, np.full(n, v[1])  # horizontal part of v + omega*Ce_y x q
+        v_sy = vs1 * yr1 + vs2 * yr2
+        v_sx = vs1 * xr1 + vs2 * xr2 - r_roll * w
+        v_roll = np.maximum(r_hub * abs(omega), r_roll * np.abs(w))
+        de_ax, f_ax = _deflection(e_ax, v_sy, v_roll, fz, X_NOM, X_2NOM, CX, DX)
+        de_rl, f_rl = _deflection(e_rl, v_sx, v_roll, fz, Y_NOM, Y_2NOM, CY, DY)
+        dw = (-r_roll * f_rl - D_ROLLER * w
+              - F_RR * fz * r_roll * (r_roll * w) / (np.abs(r_roll * w) + V_NUM)) / J_ROLLER
+        fx = f_ax * yr1 + f_rl * xr1
+        fy = f_ax * yr2 + f_rl * xr2
+        return dict(dx=np.concatenate([dw, de_ax, de_rl]), fx=fx.sum(), fy=fy.sum(), fz=fz.sum(),
+                    f_ax=f_ax, f_rl=f_rl)
+
+    def run(self, t_end: float, samples: np.ndarray) -> dict[str, np.ndarray]:
+        """Integrate piecewise between hand-overs (RHS discontinuities) and the ramp end."""
+        breaks = np.unique(np.concatenate([[0.0, RAMP, t_end], handover_times(self.c.n, self.c.spin, t_end)]))
+        x = np.zeros(3 * self.c.n)
+        out = {k: np.full(samples.size, np.nan) for k in ("fx", "fy", "fz")}
+        for t0, t1 in zip(breaks[:-1], breaks[1:]):
+            if t1 - t0 < 1e-12:
+                continue
+            # The right-hand side is evaluated strictly inside the piece, where it is smooth.
+            sol = solve_ivp(lambda t, y: self.contact(min(max(t, t0 + 1e-13), t1 - 1e-13), y)["dx"],
+                            (t0, t1), x, method="Radau", rtol=1e-9, atol=1e-9, max_step=2e-4,
+                            dense_output=True)
+            assert sol.success, sol.message
+            here = (samples >= t0) & ((samples < t1) | (t1 == breaks[-1]))
+            for j in np.where(here)[0]:
+                tj = min(max(samples[j], t0 + 1e-13), t1 - 1e-13)
+                res = self.contact(tj, sol.sol(samples[j]))
+                for k in out:
+                    out[k][j] = res[k]
+            x = sol.y[:, -1]
+        return out
+
+
+# --- helpers ----------------------------------------------------------------------------------
+
+
+def resample(result, name: str, grid: np.ndarray) -> np.ndarray:
+    """A signal on a uniform grid; of the two samples at an event the later one is kept."""
+    t = np.asarray(result.time)
+    y = np.asarray(result[name])
+    keep = np.append(np.diff(t) > 1e-9, True)
+    return np.interp(grid, t[keep], y[keep])
+
+
+def revolution_mean(result, name: str, case: Case, t_start: float = 1.0, revolutions: int = 2) -> float:
+    """Time average over whole revolutions (trapezoid on the raw samples; events have two)."""
+    t = np.asarray(result.time)
+    y = np.asarray(result[name])
+    t_end = t_start + revolutions * 2 * math.pi / case.spin
+    sel = (t >= t_start) & (t <= t_end)
+    return float(np.trapezoid(y[sel], t[sel]) / (t[sel][-1] - t[sel][0]))
+
+
+INTERVAL = 5e-4  # output interval and maximum step of the rig runs
+VARIANT_N = (6, 12)  # rigs with other roller counts, written into a copy of the library
+_library: dict[str, object] = {}
+_cache: dict[tuple, tuple] = {}
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _variants_in_tmp(tmp_path_factory):
+    """Write the library copy of :func:`variants_library` under pytest's temporary directory."""
+    variants_library(tmp_path_factory.mktemp("irw_variants"))
+
+
+def variants_library(folder=None):
+    """A copy of the library with rig variants: nRollers is structural, so each n is its own model.
+
+    Also a coasting wheel on a free mass (``CoastingIRW``: CoastingOmniWheel with the wheel
+    redeclared) that Rumoca's own simulator runs, and invalid-parameter variants in source.
+    """
+    if "file" not in _library:
+        import tempfile
+        from pathlib import Path
+
+        from harness import library
+
+        folder = Path(folder) if folder is not None else Path(tempfile.mkdtemp(prefix="irw-variants-"))
+        root = folder / "OmniWheels"
+        shutil.copytree(library.LIBRARY_ROOT, root)
+        examples = root / "Wheels" / "Examples"
+        names = []
+        for n in VARIANT_N:
+            names.append(f"IrwRig{n}")
+            (examples / f"IrwRig{n}.mo").write_text(
+                "within OmniWheels.Wheels.Examples;\n"
+                f'model IrwRig{n} "The individual-roller rig with {n} rollers"\n'
+                f"  extends OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig(nRollers={n});\n"
+                f"end IrwRig{n};\n", encoding="utf-8")
+        names.append("CoastingIRW")
+        (examples / "CoastingIRW.mo").write_text(
+            "within OmniWheels.Wheels.Examples;\n"
+            'model CoastingIRW "The coasting omni-wheel with the individual-roller wheel"\n'
+            "  OmniWheels.Wheels.Examples.CoastingOmniWheel rig(\n"
+            "    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel(nRollers=8));\n"
+            "end CoastingIRW;\n", encoding="utf-8")
+        for case, modifier in SOURCE_BAD.items():
+            names.append(f"IrwBad_{case}")
+            (examples / f"IrwBad_{case}.mo").write_text(
+                "within OmniWheels.Wheels.Examples;\n"
+                f'model IrwBad_{case} "Coasting individual-roller wheel with an invalid parameter"\n'
+                "  OmniWheels.Wheels.Examples.CoastingOmniWheel rig(\n"
+                f"    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel({modifier}));\n"
+                f"end IrwBad_{case};\n", encoding="utf-8")
+        with (examples / "package.order").open("a", encoding="utf-8") as order:
+            order.writelines(f"{name}\n" for name in names)
+        _library["file"] = root / "package.mo"
+    return _library["file"]
+
+
+def rig_model(n: int) -> str:
+    return IRW_RIG if n == 8 else f"OmniWheels.Wheels.Examples.IrwRig{n}"
+
+
+def rig(case: Case, stop_time: float = 2.0, events: EventLog | None = None):
+    """The rig result on the FMU route (tolerance 1e-8), cached per case."""
+    key = (case, stop_time)
+    if key not in _cache:
+        log = EventLog()
+        lib = None if case.n == 8 else variants_library()
+        r = simulate_model(rig_model(case.n), params=case.params(), stop_time=stop_time, interval=INTERVAL,
+                           tolerance=1e-8,
+                           events=log, library_file=lib)
+        _cache[key] = (r, log)
+    r, log = _cache[key]
+    if events is not None:
+        events.times.extend(log.times)
+    return r
+
+
+SOURCE_BAD = {
+    "nRollers_2": "nRollers=2",
+    "R0_zero": "R0=0",
+    "rollerInertia_zero": "rollerInertia=0",
+    "roller_table": "rollerData(yNom(sS=0.1))",
+}
+SOURCE_BAD_KEYS = {"nRollers_2": "nRollers_2", "R0_zero": "roller_radius_equals_wheel_radius",
+                   "rollerInertia_zero": "rollerInertia_zero", "roller_table": "roller_table_invalid"}
+
+# --- ripple ----------------------------------------------------------------------------------
+
+RIPPLE_CASES = {
+    "n6_mecanum": Case(n=6),
+    "n8_mecanum": Case(n=8),
+    "n12_mecanum": Case(n=12),
+    "n8_omni": Case(n=8, delta=0.0),
+    "n8_flat_profile": Case(n=8, rho=0.08, spin=9.0),
+}
+
+
+SAMPLES_PER_PERIOD = 64
+
+
+def spectrum_grid(case: Case, periods: int) -> np.ndarray:
+    """A uniform grid over ``periods`` roller periods in steady state (the spin is constant from RAMP on)."""
+    t_roller = 2 * math.pi / (case.n * case.spin)
+    # Offset by a fraction of a sample so that no sample falls on a hand-over.
+    return 1.0 + t_roller * (np.arange(SAMPLES_PER_PERIOD * periods) + 0.37) / SAMPLES_PER_PERIOD
+
+
+def amplitude_spectrum(y: np.ndarray, case: Case):
+    m = y.size
+    t_roller = 2 * math.pi / (case.n * case.spin)
+    amp = 2 * np.abs(np.fft.rfft(y)) / m
+    freq = np.fft.rfftfreq(m, d=t_roller / SAMPLES_PER_PERIOD)
+    return freq, amp
+
+
+def fourier_amplitude(result, name: str, case: Case, periods: int, t_start: float = 1.0) -> float:
+    """|2/T * integral of y*exp(-i*2*pi*f*t)| at the roller frequency f, over whole periods."""
+    t_roller = 2 * math.pi / (case.n * case.spin)
+    t = np.asarray(result.time)
+    y = np.asarray(result[name])
+    t_end = t_start + periods * t_roller
+    sel = (t > t_start) & (t < t_end)
+    ts = np.concatenate([[t_start], t[sel], [t_end]])
+    ys = np.concatenate([[np.interp(t_start, t, y)], y[sel], [np.interp(t_end, t, y)]])
+    ys = ys - np.trapezoid(ys, ts) / (t_end - t_start)  # the mean would leak through the quadrature error
+    kernel = np.exp(-2j * math.pi * ts / t_roller)
+    return float(2 * abs(np.trapezoid(ys * kernel, ts)) / (t_end - t_start))
+
+
+def spectrum(result, name: str, case: Case, periods: int):
+    """One-sided amplitude spectrum of a signal over ``periods`` roller periods in steady state."""
+    return amplitude_spectrum(resample(result, name, spectrum_grid(case, periods)), case)
+
+
+@pytest.mark.parametrize("case", list(RIPPLE_CASES.values()), ids=list(RIPPLE_CASES))
+def test_load_ripple_peak_at_roller_frequency_with_profile_amplitude(case: Case) -> None:
+    """The load ripples at n*omega/(2*pi) with the amplitude the profile predicts:
+    cz*(R_eff(beta) - h) - dz*(R - rho)*omega*sin(beta), peak to peak at least cz*DeltaR."""
+    r = rig(case)
+    periods = int(0.9 / (2 * math.pi / (case.n * case.spin)))
+    freq, amp = spectrum(r, "wheel.fGround[3]", case, periods)
+    f_roller = case.n * case.spin / (2 * math.pi)
+    peak = 1 + int(np.argmax(amp[1:]))
+    assert freq[peak] == pytest.approx(f_roller, rel=1e-9)
+    # Amplitude: the load is the closed form of the profile at every sample (events excepted,
+    # where the closed form's branch is ambiguous), so its spectrum is that of the profile; the
+    # resampled FFT smears the damper's jump at each hand-over by a few percent.
+    t = np.asarray(r.time)
+    steady = (t > 1.0) & (np.abs(t[:, None] - handover_times(case.n, case.spin, 2.0)[None, :]).min(axis=1) > 1e-6)
+    load = np.asarray(r["wheel.fGround[3]"])[steady]
+    np.testing.assert_allclose(load, load_at(t[steady], case), rtol=1e-6)
+    assert amp[peak] == pytest.approx(fundamental_of_closed_form(case), rel=0.05)
+    assert fourier_amplitude(r, "wheel.fGround[3]", case, periods) == pytest.approx(
+        fundamental_of_closed_form(case), rel=0.01)
+    # Peak to peak of the spring part is cz*DeltaR: the load swings between these bounds.
+    fz = resample(r, "wheel.fGround[3]", 1.0 + np.linspace(0, 0.9, 4000))
+    spring_max = CZ * (R - HEIGHT)
+    assert fz.max() <= spring_max + DZ * (R - case.rho) * case.spin * math.sin(math.pi / case.n) + 1e-6
+    assert fz.min() >= spring_max - CZ * ripple_height(case) - DZ * (R - case.rho) * case.spin - 1e-6
+    assert fz.max() - fz.min() >= CZ * ripple_height(case)
+
+
+@pytest.mark.parametrize("case", [RIPPLE_CASES["n8_mecanum"], RIPPLE_CASES["n8_omni"]], ids=["mecanum", "omni"])
+def test_force_ripple_peak_at_roller_frequency(case: Case) -> None:
+    """The force along We_fw ripples at the roller-passing frequency too (load and slip ripple)."""
+    r = rig(case)
+    periods = int(0.9 / (2 * math.pi / (case.n * case.spin)))
+    freq, amp = spectrum(r, "wheel.fFw", case, periods)
+    peak = 1 + int(np.argmax(amp[1:]))
+    assert freq[peak] == pytest.approx(case.n * case.spin / (2 * math.pi), rel=1e-9)
+    assert amp[peak] > 0.02 * abs(revolution_mean(r, "wheel.fFw", case))
+
+
+def test_round_profile_has_no_load_ripple() -> None:
+    """profileRadius = R: a round rim, the load is cz*(R - h) throughout, hand-overs included."""
+    case = Case(n=8, rho=R, delta=0.0)
+    r = rig(case)
+    fz = resample(r, "wheel.fGround[3]", 1.0 + np.linspace(0, 0.9, 2000))
+    assert np.max(np.abs(fz - CZ * (R - HEIGHT))) < 1e-6 * CZ * (R - HEIGHT)
+
+
+# --- against the SingleRollerWheel on the same rig ----------------------------------------------
+
+_srw: dict[Case, object] = {}
+
+
+def srw(case: Case):
+    if case not in _srw:
+        _srw[case] = simulate_model(SRW_RIG, params=case.srw_params(), stop_time=2.0, interval=INTERVAL,
+                                    tolerance=1e-8)
+    return _srw[case]
+
+
+AGREEMENT_CASES = {
+    "n6_mecanum": Case(n=6, rho=R),
+    "n8_mecanum": Case(n=8, rho=R),
+    "n12_mecanum": Case(n=12, rho=R),
+    "n8_omni": Case(n=8, delta=0.0, rho=R),
+    "n8_mecanum_braking": Case(n=8, rho=R, spin=9.2),
+    "n8_mecanum_profile": Case(n=8, rho=0.095),
+    "n8_mirrored_sideways": Case(n=8, delta=-MECANUM, rho=R, travel=0.2),
+}
+
+
+@pytest.mark.parametrize("case", list(AGREEMENT_CASES.values()), ids=list(AGREEMENT_CASES))
+def test_revolution_average_matches_single_roller_wheel(case: Case) -> None:
+    """Moderate slip (3-8% along the roller axis): mean force along We_fw within 10% of the SRW's,
+    mean force along We_r below 5% of it."""
+    irw, single = rig(case), srw(case)
+    f_fw = revolution_mean(irw, "wheel.fFw", case)
+    f_r = revolution_mean(irw, "wheel.fR", case)
+    f_srw = float(single["wheel.fFw"][-1])
+    assert abs(f_srw) > 100.0  # a moderate, not a vanishing, slip
+    print(f"{case}: IRW fFw {f_fw:.2f} N, fR {f_r:.2f} N; SRW fFw {f_srw:.2f} N; "
+          f"ratio {f_fw / f_srw:.4f}, |fR/fFw| {abs(f_r / f_srw):.4f}")
+    assert f_fw == pytest.approx(f_srw, rel=0.10)
+    assert abs(f_r) < 0.05 * abs(f_srw)
+
+
+# --- hand-overs are state events ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("n", [6, 8, 12], ids=["n6", "n8", "n12"])
+def test_handovers_are_state_events_one_per_roller_pitch(n: int) -> None:
+    """The FMU route locates one event per roller pitch, at the instants |beta| = pi/n.
+
+    The hub angle is an integrated state (rtol 1e-8), so the instants agree with the closed form
+    to about 1e-8 s; a smoothed hand-over would give no events at all.
+    """
+    case = Case(n=n)
+    log = EventLog()
+    rig(case, events=log)
+    events = np.asarray(log.times)
+    events = events[np.abs(events - RAMP) > 1e-9]  # the time event at the end of the ramp
+    expected = handover_times(n, case.spin, 2.0)
+    assert events.size == expected.size
+    np.testing.assert_allclose(events, expected, rtol=0, atol=1e-6)
+    # One per pitch: in steady state they are a roller period apart.
+    gaps = np.diff(events[events > RAMP])
+    np.testing.assert_allclose(gaps, 2 * math.pi / (n * case.spin), rtol=1e-6)
+
+
+# --- against an independent integration (SciPy, bounded step) -----------------------------------
+
+REFERENCE_CASES = {
+    "omni_straight": Case(n=8, delta=0.0),
+    "mecanum": Case(n=6, delta=MECANUM),
+    "mecanum_sideways": Case(n=8, delta=MECANUM, travel=0.3, spin=10.0),
+}
+
+
+@pytest.mark.parametrize("case", list(REFERENCE_CASES.values()), ids=list(REFERENCE_CASES))
+def test_rig_matches_independent_scipy_integration(case: Case) -> None:
+    """From rest through the ramp and 1.5 s of hand-overs: forces on the FMU route against the
+    NumPy/SciPy integration of the same equations (Radau, rtol 1e-9, max_step 2e-4 s)."""
+    stop = 1.2
+    r = rig(case, stop_time=stop)
+    t = np.asarray(r.time)
+    # Compare away from the events, where the two solutions' switching instants differ by ~1e-8 s.
+    far = np.abs(t[:, None] - handover_times(case.n, case.spin, stop)[None, :]).min(axis=1) > 1e-5
+    samples = t[far][::4]
+    ref = Reference(case).run(stop, samples)
+    fx = np.interp(samples, t[far], np.asarray(r["wheel.fGround[1]"])[far])
+    fy = np.interp(samples, t[far], np.asarray(r["wheel.fGround[2]"])[far])
+    fz = np.interp(samples, t[far], np.asarray(r["wheel.fGround[3]"])[far])
+    scale = np.max(np.abs(ref["fx"])) + np.max(np.abs(ref["fy"]))
+    assert scale > 100.0
+    np.testing.assert_allclose(fz, ref["fz"], rtol=0, atol=1e-6 * CZ * (R - HEIGHT))
+    np.testing.assert_allclose(fx, ref["fx"], rtol=0, atol=2e-3 * scale)
+    np.testing.assert_allclose(fy, ref["fy"], rtol=0, atol=2e-3 * scale)
+
+
+# --- bad input: each assert stops the simulation with the parameter's name and range -------------
+
+COASTING_IRW = "OmniWheels.Wheels.Examples.CoastingIRW"
+BAD = {
+    "nRollers_2": ("nRollers", 2, "nRollers = 2 is invalid: an individual-roller wheel needs nRollers >= 3"),
+    "roller_radius_equals_wheel_radius": (
+        "R0", 0.0, "R0 = 0 m is invalid: the roller radius R - R0 = 0.1 m must be < the wheel radius R = 0.1 m"),
+    "roller_radius_above_wheel_radius": (
+        "R0", -0.01, "R0 = -0.01 m is invalid: the roller radius R - R0 = 0.11 m must be < the wheel radius"),
+    "roller_radius_zero": ("R0", 0.1, "R0 = 0.1 m is invalid: the roller radius R - R0 must be > 0"),
+    "profile_below_roller_radius": (
+        "profileRadius", 0.02, "profileRadius = 0.02 m is invalid: it must lie in [R - R0, R] = [0.025, 0.1] m"),
+    "profile_above_wheel_radius": (
+        "profileRadius", 0.11, "profileRadius = 0.11 m is invalid: it must lie in [R - R0, R] = [0.025, 0.1] m"),
+    "rollers_without_ends": (
+        "nRollers", 3, "R0 = 0.075 m is invalid with nRollers = 3 and profileRadius = 0.095 m: the rollers would "
+                       "have no radius left at their ends"),
+    "rollerInertia_zero": ("rollerInertia", 0.0, "rollerInertia = 0 kg.m2 is invalid: the roller inertia must be > 0"),
+    "rollerInertia_negative": (
+        "rollerInertia", -1e-5, "rollerInertia = -1e-5 kg.m2 is invalid: the roller inertia must be > 0"),
+    "rollerFriction_negative": (
+        "rollerFriction", -1e-6,
+        "rollerFriction = -1e-6 N.m.s/rad is invalid: the roller bearing friction must be >= 0"),
+    "rollingResistance_negative": (
+        "rollingResistance", -0.01,
+        "rollingResistance = -0.01 is invalid: the rolling resistance coefficient must be >= 0"),
+    "contact_stiffness_negative": (
+        "rollerData.cz", -1.0, "rollerData.cz = -1 N/m is invalid: the vertical contact stiffness must be >= 0"),
+    "contact_damping_negative": (
+        "rollerData.dz", -1.0, "rollerData.dz = -1 N.s/m is invalid: the vertical contact damping must be >= 0"),
+    "roller_stiffness_negative": (
+        "rollerData.cx", -1.0, "rollerData.cx = -1 N/m is invalid: the tire stiffness must be >= 0"),
+    "roller_table_invalid": (
+        "rollerData.yNom.sS", 0.1, "rollerData.yNom.sS = 0.1 is invalid: the sliding slip sS must be > sM (0.21)"),
+    "rollerAngle_90deg": ("rollerAngle", 1.6, "rollerAngle = 1.6 rad is invalid: it must lie in (-90 deg, 90 deg)"),
+}
+BAD_IDS = list(BAD)
+# On the FMU route: the rig's own parameters where the rig binds the wheel's (a bound parameter of
+# the FMU is an expression of others), the wheel's free ones directly; nRollers and R0 (bound to R)
+# are checked through the source variants of SOURCE_BAD.
+BAD_FMU = {"profile_above_wheel_radius": "profileRadius", "rollerAngle_90deg": "rollerAngle",
+           "rollerInertia_zero": "wheel.rollerInertia", "rollingResistance_negative": "wheel.rollingResistance",
+           "contact_stiffness_negative": "wheel.rollerData.cz", "roller_table_invalid": "wheel.rollerData.yNom.sS"}
+
+
+@pytest.mark.parametrize("case", BAD_IDS, ids=BAD_IDS)
+def test_bad_input_stops_native_route(case: str) -> None:
+    name, value, message = BAD[case]
+    with pytest.raises(SimulationError) as info:
+        native.simulate(COASTING_IRW, stop_time=0.01, library_file=variants_library(),
+                        params={f"rig.wheel.{name}": value})
+    assert "assert failed at t=0" in str(info.value)
+    assert message in str(info.value)
+
+
+@pytest.mark.parametrize("case", list(BAD_FMU), ids=list(BAD_FMU))
+def test_bad_input_stops_fmu_route(case: str) -> None:
+    _, value, message = BAD[case]
+    with pytest.raises(SimulationError) as info:
+        simulate_model(IRW_RIG, stop_time=0.01, params={BAD_FMU[case]: value})
+    assert "assertion failed at t = 0" in str(info.value)
+    assert message in str(info.value)
+
+
+@pytest.mark.parametrize("case", list(SOURCE_BAD), ids=list(SOURCE_BAD))
+@pytest.mark.parametrize("route", ["native", "fmu"])
+def test_bad_input_in_source_stops(case: str, route: str) -> None:
+    """The same checks with the value modified in Modelica source (nRollers is structural)."""
+    model = f"OmniWheels.Wheels.Examples.IrwBad_{case}"
+    with pytest.raises(SimulationError) as info:
+        if route == "native":
+            native.simulate(model, stop_time=0.01, library_file=variants_library())
+        else:
+            simulate_model(model, stop_time=0.01, library_file=variants_library())
+    assert BAD[SOURCE_BAD_KEYS[case]][2] in str(info.value)
+
+
+# --- parameters reach the rollers -----------------------------------------------------------------
+
+
+def test_coasting_native_route_never_gains_energy() -> None:
+    """Rumoca's own simulator runs the wheel on a free mass; it coasts down and its stored energy
+    (motion, contact springs of the rollers in contact, roller tire deflections, roller spins)
+    never increases: the forces are power-consistent with the slips they come from."""
+    r = native.simulate(COASTING_IRW, stop_time=1.0, interval=1e-3, tolerance=1e-8, library_file=variants_library())
+    energy = np.asarray(r["rig.kineticEnergy"]).copy()
+    for i in range(1, 9):
+        in_contact = np.asarray(r[f"rig.wheel.fz[{i}]"]) > 0
+        energy += np.where(in_contact, 0.5 * CZ * np.asarray(r[f"rig.wheel.p[{i}]"]) ** 2, 0.0)
+        energy += 0.5 * CX * np.asarray(r[f"rig.wheel.axial[{i}].deflection.e"]) ** 2
+        energy += 0.5 * CY * np.asarray(r[f"rig.wheel.rolling[{i}].deflection.e"]) ** 2
+        energy += 0.5 * J_ROLLER * np.asarray(r[f"rig.wheel.w[{i}]"]) ** 2
+    assert energy[-1] < 0.9 * energy[0]
+    assert np.max(np.diff(energy)) <= 1e-9 * energy[0]
