@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from harness.simulate import simulate_model
+from harness.simulate import EventLog, simulate_model
 from harness.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
 
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
@@ -164,3 +164,44 @@ def test_torque_drive_spins_a_lifted_wheel_against_bearing_friction(torque: floa
     J, d = 0.02, 0.05
     np.testing.assert_allclose(r["wheel.omega"], torque / d * (1 - np.exp(-d * r.time / J)), atol=1e-7)
     assert np.max(np.abs(r["wheel.fGround[3]"])) == 0.0  # clear of the ground
+
+
+def test_coasting_individual_roller_wheel_energy_balance() -> None:
+    """The redeclared IndividualRollerWheel of CoastingComparison loses kinetic energy only by friction.
+
+    Stored: the mass and hub (kineticEnergy), the rollers' spins and the springs of
+    the roller contacts. Lost: hub bearing, roller bearings, rolling resistance,
+    the power into the roller tires at the contacts and the contact damping.
+    A hand-over starts a short transient in the entering roller's tire, so the
+    output interval is fine (2e-5 s) and an interval that ends at an event is
+    integrated with its left (pre-event) value.
+    """
+    n, cz, dz, Jr, friction, rolling_resistance, v_num = 8, 2e5, 500.0, 1.5e-5, 1e-5, 0.005, 0.01
+    prefix = "individualRollers."
+    per_roller = ("w[{i}]", "fz[{i}]", "p[{i}]", "pDot[{i}]", "rRoll[{i}]", "vSy[{i}]", "vSx[{i}]",
+                  "axial[{i}].F", "rolling[{i}].F")
+    names = [prefix + "kineticEnergy", prefix + "wheel.omega"] + [
+        prefix + "wheel." + pattern.format(i=i) for i in range(1, n + 1) for pattern in per_roller]
+    events = EventLog()
+    r = simulate_model("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-9, stop_time=0.5,
+                       interval=2e-5, outputs=names, events=events)
+
+    def g(name: str) -> np.ndarray:
+        return r[prefix + "wheel." + name]
+
+    stored = r[prefix + "kineticEnergy"].copy()
+    loss = 0.01 * g("omega") ** 2
+    for i in range(1, n + 1):
+        w, fz, p, p_dot, r_roll = g(f"w[{i}]"), g(f"fz[{i}]"), g(f"p[{i}]"), g(f"pDot[{i}]"), g(f"rRoll[{i}]")
+        in_contact = fz > 0
+        stored += 0.5 * Jr * w**2 + np.where(in_contact, 0.5 * cz * np.maximum(p, 0) ** 2, 0)
+        loss += friction * w**2 + rolling_resistance * fz * r_roll * (r_roll * w) / (np.abs(r_roll * w) + v_num) * w
+        loss += -g(f"axial[{i}].F") * g(f"vSy[{i}]") - g(f"rolling[{i}].F") * g(f"vSx[{i}]")
+        loss += np.where(in_contact, dz * p_dot**2, 0)
+    t = r.time
+    ends_at_event = np.isin(np.round(t[1:], 12), np.round(events.times, 12))
+    steps = np.where(ends_at_event, loss[:-1], 0.5 * (loss[1:] + loss[:-1])) * np.diff(t)
+    dissipated = np.concatenate([[0.0], np.cumsum(steps)])
+    lost = stored[0] - stored
+    assert len(events.times) >= 5 and lost[-1] > 0.05 * stored[0]
+    assert abs(lost[-1] - dissipated[-1]) <= 0.01 * lost[-1]
