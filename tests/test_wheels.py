@@ -205,3 +205,19 @@ def test_coasting_individual_roller_wheel_energy_balance() -> None:
     lost = stored[0] - stored
     assert len(events.times) >= 5 and lost[-1] > 0.05 * stored[0]
     assert abs(lost[-1] - dissipated[-1]) <= 0.01 * lost[-1]
+
+
+@pytest.mark.parametrize("table", ["xNom", "x2Nom"])
+def test_srw_tire_data_changes_reach_the_force_and_its_asserts(table: str) -> None:
+    from harness.errors import SimulationError
+
+    with pytest.raises(SimulationError, match=rf"data\.{table}\.FM = -1 N is invalid"):
+        simulate_model(SRW_RIG, params={f"wheel.tire.data.{table}.FM": -1.0})
+    # a valid change moves the steady force as the closed form says
+    changed = {"wheel.tire.data.x2Nom.dF0": 60000.0}
+    r = simulate_model(SRW_RIG, params={"speed": 1.0, "spin": 9.0} | changed, tolerance=1e-8)
+    load, rD = contact_state()
+    slip_velocity = math.cos(MECANUM) * (1.0 - rD * 9.0)
+    slip = -slip_velocity / (rD * 9.0 + V_NUM)
+    x2 = type(X_2NOM)(60000.0, X_2NOM.sM, X_2NOM.FM, X_2NOM.sS, X_2NOM.FS)
+    assert steady(r, "wheel.fFw") == pytest.approx(float(tmeasy_force(slip, table_at(load, X_NOM, x2))), rel=1e-4)

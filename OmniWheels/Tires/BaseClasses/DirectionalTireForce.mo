@@ -5,7 +5,10 @@ model DirectionalTireForce
     annotation (Dialog(group="Load tables"));
   parameter OmniWheels.Tires.Records.CurveTable atNom "Curve at FzNom"
     annotation (Dialog(group="Load tables"));
-  parameter OmniWheels.Tires.Records.CurveTable atTwiceNom(
+  // A record-constructor binding rather than field modifiers: Rumoca passes a
+  // record declared with field modifiers on as those modifiers, ignoring the
+  // user's changes to it.
+  parameter OmniWheels.Tires.Records.CurveTable atTwiceNom = OmniWheels.Tires.Records.CurveTable(
     dF0=83000, sM=0.14, FM=5800, sS=0.6, FS=5000) "Curve at 2*FzNom"
     annotation (Dialog(group="Load tables"));
   parameter Units.TranslationalSpringConstant c = 1e5 "Tire stiffness along the axis (>= 0)"

@@ -9,9 +9,14 @@ model RollerAxisTire
 
   Units.Velocity vSfw "Slip velocity of the contact point along the roller axis We_fw (eq. 6)";
 
+  // The tables are passed field by field: Rumoca loses changes to a record
+  // passed on whole (see the Tires package documentation).
   OmniWheels.Tires.BaseClasses.DirectionalTireForce force(
-    FzNom=data.FzNom, atNom=data.xNom, atTwiceNom=data.x2Nom,
-    c=data.cx, d=data.dx, vNum=data.vNum, name="data.x") "Force along the roller axis";
+    FzNom=data.FzNom,
+    atNom(dF0=data.xNom.dF0, sM=data.xNom.sM, FM=data.xNom.FM, sS=data.xNom.sS, FS=data.xNom.FS),
+    atTwiceNom(dF0=data.x2Nom.dF0, sM=data.x2Nom.sM, FM=data.x2Nom.FM, sS=data.x2Nom.sS, FS=data.x2Nom.FS),
+    c=data.cx, d=data.dx, vNum=data.vNum, name="data.x", cName="data.cx", dName="data.dx")
+    "Force along the roller axis";
 
 equation
   vSfw = cos(rollerAngle)*vSx + sin(rollerAngle)*vSy;
