@@ -103,6 +103,15 @@ def simulate_fmu(
     unknown = sorted(set(start_values or {}) - set(variables))
     if unknown:
         raise SimulationError(model or md.modelName, "fmu", f"no variables named {unknown} in {fmu.name}")
+    states = set(side.get("states", []))
+    fixed = sorted(n for n in (start_values or {})
+                   if variables[n].causality not in ("parameter", "input") and n not in states)  # type: ignore[attr-defined]
+    if fixed:
+        # A parameter bound to others (e.g. R0 = 0.75*R) is computed in the FMU:
+        # setting it would be silently ignored, so say so instead.
+        raise SimulationError(model or md.modelName, "fmu",
+                              f"{fixed} cannot be set: computed from other parameters or the equations "
+                              "(set the parameters they depend on)")
     if outputs is None:
         outputs = [
             v.name

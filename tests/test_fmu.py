@@ -168,3 +168,9 @@ def test_simulate_model_uses_experiment_annotation() -> None:
     r = simulate_model("OmniWheels.Verification.InertiaConstantTorque")
     assert r.time[0] == 0.0 and r.time[-1] == pytest.approx(2.0)
     assert len(r.time) == 2001  # Interval=0.001 over 2 s, no events
+
+
+def test_a_computed_parameter_cannot_be_set(fmus: dict[str, Path]) -> None:
+    """inertia.J is bound to J: setting it would change nothing, so it is an error."""
+    with pytest.raises(SimulationError, match=r"\['inertia.J'\] cannot be set: computed from other parameters"):
+        run("OmniWheels.Verification.InertiaConstantTorque", fmus, params={"inertia.J": 5.0})
