@@ -169,6 +169,16 @@ package Constructs
     omega = der(phi);
     J*der(omega) = tau;
   end SpeedDrivenInertia;
+  model ForLoopEvents "relations and row equations inside a for-loop"
+    parameter Integer n = 3;
+    Real x[n](start={1.0, 2.0, 3.0}, each fixed=true);
+    Real u[n, 2];
+  equation
+    for i in 1:n loop
+      u[i, :] = {x[i], 2*x[i]};
+      der(x[i]) = if x[i] > 0.5 then -1.0 else 0.0;
+    end for;
+  end ForLoopEvents;
   model NoEventSwitch
     Real x(start=1, fixed=true);
   equation
@@ -266,6 +276,13 @@ def _speed_driven(r, events, info) -> None:
     assert info.states == 1  # omega is no state of its own: it follows the drive
 
 
+def _for_loop_events(r, events, info) -> None:
+    for i, x0 in enumerate([1.0, 2.0, 3.0], start=1):
+        np.testing.assert_allclose(r[f"x[{i}]"], np.maximum(x0 - r.time, 0.5), atol=1e-8)
+        np.testing.assert_allclose(r[f"u[{i},2]"], 2 * r[f"x[{i}]"], rtol=1e-12)
+    np.testing.assert_allclose(events[:3], [0.5, 1.5, 2.5], atol=1e-8)
+
+
 def _no_event(r, events, info) -> None:
     t = r.time
     np.testing.assert_allclose(r["x"], np.where(t < 0.5, 1 - t, 0.5 - 2 * (t - 0.5)), atol=1e-6)
@@ -284,6 +301,7 @@ CASES = [
     Case("IndexReduction", 2.0, _index_reduction),
     Case("PrescribedMotion", 1.0, _prescribed_motion),
     Case("SpeedDrivenInertia", 1.0, _speed_driven),
+    Case("ForLoopEvents", 4.0, _for_loop_events),
 ]
 
 

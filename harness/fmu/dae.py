@@ -448,6 +448,8 @@ class _Translator:
                 arr[idx] = self.flat.derivatives[ename]
             return arr
         if ck == "binder":
+            if "__binders__" not in env:
+                raise self.unsupported("a when-equation or assert inside a for-loop")
             return env["__binders__"][(cv["domain"], cv["ordinal"])]
         if ck == "function_parameter":
             return env["__args__"][cv["ordinal"]]
@@ -590,7 +592,7 @@ class _Translator:
                     raise self.unsupported("array subscript that depends on a variable")
                 else:
                     key.append(int(v) - 1)
-            elif kind in ("colon", "all", ":") or (isinstance(kind, dict) and "colon" in kind):
+            elif kind in ("colon", "all", ":", "whole") or (isinstance(kind, dict) and "colon" in kind):
                 key.append(slice(None))
             elif isinstance(kind, dict) and "slice" in kind:
                 v = self.eval(kind["slice"], env, no_event)
@@ -674,13 +676,24 @@ class _Translator:
                 for node in body["bodies"]:
                     self.add_residual(self.eval(node, {}), self.where(body, f"array equation {k + 1}"))
             elif kind == "structured":
-                if body.get("scalar_view") not in (None, "BinderSubstitution"):
-                    raise self.unsupported(f"structured equation with scalar view '{body.get('scalar_view')}'")
+                # BinderSubstitution: a for-equation; BinderPrefixProjection: one whose
+                # body is itself an array (u[i, :] = ...), every element an equation.
+                view = body.get("scalar_view")
+                if not (view in (None, "BinderSubstitution")
+                        or (isinstance(view, dict) and "BinderPrefixProjection" in view)):
+                    raise self.unsupported(f"structured equation with scalar view '{view}'")
+                prefix = view["BinderPrefixProjection"]["binder_count"] if isinstance(view, dict) else None
+                order = [b["id"] for b in self.s["domains"][body["domain"]]["domain"]["binders"]]
                 for binders in self.domain_bindings(body["domain"]):
                     env = {"__binders__": binders}
+                    where = self.where(body, f"for-equation {k + 1} at {list(binders.values())}")
                     for node in body["bodies"]:
-                        self.add_residual(self.eval(node, env), self.where(
-                            body, f"for-equation {k + 1} at {sorted(binders.values())}"))
+                        value = self.eval(node, env)
+                        if prefix is not None:
+                            # the binders after the first `prefix` index the body's array
+                            idx = tuple(binders[(body["domain"], b)] - 1 for b in order[prefix:])
+                            value = np.asarray(value, dtype=object)[idx] if idx else value
+                        self.add_residual(value, where)
             else:
                 raise self.unsupported(f"equation of kind '{kind}'")
         for event in self.s.get("time_events", []):
@@ -690,7 +703,7 @@ class _Translator:
                 raise self.unsupported(f"time event {event}")
             self.add_crossing(self.flat.time, instant["num"] / instant["den"], "time event")
         for section in ("initialization_equation_operations", "discrete_real_equations", "clocks", "delays",
-                        "previous_values", "structured_roots", "discrete_value_owners"):
+                        "previous_values", "discrete_value_owners"):
             if self.s.get(section):
                 raise self.unsupported(f"{section.replace('_', ' ')} (not exported by the CasADi route)")
 
