@@ -221,3 +221,17 @@ def test_srw_tire_data_changes_reach_the_force_and_its_asserts(table: str) -> No
     slip = -slip_velocity / (rD * 9.0 + V_NUM)
     x2 = type(X_2NOM)(60000.0, X_2NOM.sM, X_2NOM.FM, X_2NOM.sS, X_2NOM.FS)
     assert steady(r, "wheel.fFw") == pytest.approx(float(tmeasy_force(slip, table_at(load, X_NOM, x2))), rel=1e-4)
+
+
+@pytest.mark.parametrize("params, message", [
+    ({"wheel.J": 0.0}, "J = 0 kg.m2 is invalid: the hub inertia must be > 0"),
+    ({"wheel.rollerAngle": 2.0}, "rollerAngle = 2 rad is invalid"),
+    ({"body.m": -1.0}, "m = -1 kg is invalid"),
+], ids=["J_zero", "rollerAngle_out_of_range", "mass_negative"])
+def test_bad_wheel_input_stops_the_native_route_too(params: dict[str, float], message: str) -> None:
+    from harness import native
+    from harness.errors import SimulationError
+
+    with pytest.raises(SimulationError, match="assert failed at t=0") as info:
+        native.simulate(COASTING, params=params, stop_time=0.1)
+    assert message in str(info.value)

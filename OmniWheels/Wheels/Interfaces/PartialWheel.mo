@@ -36,6 +36,8 @@ partial model PartialWheel
     "Resultant moment of the ground forces about the wheel centre, resolved in world (set by an extending class)";
 
 protected
+  final parameter Units.Inertia JSafe = if J > 0 then J else 1
+    "J where it is valid: an invalid J is then reported by its assert, not by a singular system";
   Real cPsi = cos(carrier.angles[1]);
   Real sPsi = sin(carrier.angles[1]);
   Real cTheta = cos(carrier.angles[2]);
@@ -66,13 +68,13 @@ equation
   phi = axle.phi;
   omega = der(phi);
   // Spin of the hub; the gyroscopic moment of the spinning hub is neglected.
-  J*der(omega) = axle.tau + Ce_y*tGround - dBearing*omega;
+  JSafe*der(omega) = axle.tau + Ce_y*tGround - dBearing*omega;
   // The wheel has no mass of its own in translation (it belongs to the body
   // that carries it): the carrier takes the ground force, and every moment
   // but the spin about the axle. The reaction of the drive torque is left to
   // the drive, as in PlanarMechanics' wheels.
   zeros(3) = carrier.f + fGround;
-  zeros(3) = carrier.t + tGround + (axle.tau - J*der(omega))*Ce_y;
+  zeros(3) = carrier.t + tGround + (axle.tau - JSafe*der(omega))*Ce_y;
 
   annotation (Documentation(info="<html>
 <p>
