@@ -89,6 +89,10 @@ def simulate_fmu(
 
     ``outputs`` selects the recorded variables (default: every Float64/Real
     variable that is not a parameter).  ``events`` receives the event times.
+    Every event is sampled twice, before and after the event iteration; since
+    CasADi's FMUs evaluate their relations at the located root rather than
+    freezing them, both samples may already show the new branch (a reinit
+    shows as the difference between them).
     A failure raises :class:`SimulationError` naming the FMU, the time and the
     solver's message.
     """
