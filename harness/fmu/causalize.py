@@ -1,20 +1,28 @@
 """Turn the residual equations of a :class:`FlatModel` into an explicit ODE.
 
-Two steps that neither Rumoca nor CasADi do for us:
+Three steps that neither Rumoca nor CasADi do for us:
 
-1. **Alias states.**  Rumoca keeps both sides of a connection as states (for
-   example ``body.frame.x`` and ``body.x``); the equation between them involves
-   no unknown at all and would leave the system singular.  An equation that
-   relates exactly two states linearly is used to eliminate one of them
-   (``b = k*a + c`` with constant ``k``, ``c``; ``der(b) = k*der(a)``).  Any
-   other equation without unknowns is a constraint between states (a DAE of
-   index above one) and is refused.
-2. **Block sorting.**  The unknowns (state derivatives and algebraic
-   variables) are matched to equations and put into block-triangular form
-   (``Sparsity.btf``).  Each block is solved in order: a block that is linear
-   in its unknowns symbolically (``casadi.solve``), a nonlinear one by a
-   code-generated Newton iteration (CasADi's ``fast_newton``), seeded with the
-   variables' ``start`` values.
+1. **Alias variables** (:func:`eliminate_alias_algebraics`).  Connections make
+   many equations ``a = +-b + p``; they are merged in a signed union-find and
+   substituted once, so the sorted system stays small.
+2. **Index reduction of simple constraints** (:func:`eliminate_alias_states`,
+   :func:`substitute_explicit_derivatives`).  Rumoca makes a variable a state
+   whenever ``der()`` is applied to it, so both sides of a connection, a frame
+   attached to a body, a prescribed carrier or a relative coordinate become
+   states related by an equation without unknowns.  Such a constraint is
+   solved for a state it contains linearly with a constant coefficient, and
+   that state's derivative becomes the total time derivative of the solution.
+   A constraint hidden behind ``der(x) = f(states, time)`` (an ideal speed
+   source on an inertia) is exposed by substituting ``f``.  Constraints
+   nonlinear in all their states (a full Pantelides case) are refused.
+3. **Block sorting** (:func:`causalize`).  The unknowns (state derivatives
+   and algebraic variables) are matched to equations and put into
+   block-triangular form (``Sparsity.btf``).  Each block is solved in order:
+   a block that is linear in its unknowns symbolically (``casadi.solve``), a
+   nonlinear one by a code-generated Newton iteration (CasADi's
+   ``fast_newton``), seeded with the variables' ``start`` values.  A
+   structurally singular system is reported with the undetermined variables
+   and the over-determining equations (file and line).
 """
 
 from __future__ import annotations
