@@ -81,31 +81,10 @@ model IndividualRollerWheel
     each name="rollerData.y", each cName="rollerData.cy", each dName="rollerData.dy")
     "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)";
 
-  RollerContact contact[nRollers](each cz=rollerData.cz, each dz=rollerData.dz, each R=R)
+  OmniWheels.Wheels.BaseClasses.RollerContact contact[nRollers](each cz=rollerData.cz, each dz=rollerData.dz, each R=R)
     "Normal force of each roller";
 
 protected
-  model RollerContact
-    "Normal force of one roller: penetration of its profile, only inside its sector |beta| < pi/n"
-    parameter Units.TranslationalSpringConstant cz "Vertical contact stiffness";
-    parameter Units.TranslationalDampingConstant dz "Vertical contact damping";
-    parameter Units.Radius R "Wheel radius (scales the penetration in the contact condition)";
-    input Real cosBeta(unit="1") "cos of the angle between the roller's spoke and the downward direction";
-    input Real cosBetaPrev(unit="1") "cosBeta of the previous roller";
-    input Real cosBetaNext(unit="1") "cosBeta of the next roller";
-    input Units.Length p "Penetration of the roller's profile into the ground";
-    input Units.Velocity pDot "Penetration rate";
-    output Units.Force fz "Normal force of the ground on the roller (>= 0)";
-  equation
-    // One plain relation: the roller touches while it is the lowest one (inside
-    // its sector |beta| < pi/n: its spoke is nearer the downward direction than
-    // its neighbours') and below the ground. Its zero crossings (hand-over,
-    // touch-down, lift-off) are state events; the noEvent inside only keeps min()
-    // from adding more. At a hand-over the leaving and the entering roller test
-    // the same difference with opposite signs, so both switch at one instant.
-    fz = if noEvent(min(min(cosBeta - cosBetaPrev, cosBeta - cosBetaNext), p/R)) > 0 then
-      noEvent(max(cz*p + dz*pDot, 0)) else 0;
-  end RollerContact;
 
   constant Real pi = 3.14159265358979323846;
   final parameter Units.Inertia rollerInertiaSafe = if rollerInertia > 0 then rollerInertia else 1
@@ -315,7 +294,7 @@ the spring-damper of the tire data (<code>rollerData.cz</code>,
 <code>rollerData.dz</code>) that never pulls, and only while the roller is
 inside its sector <code>|beta_i| &lt; pi/n</code>, i.e. while its spoke is nearer
 the downward direction than both neighbours' spokes
-(the protected model <code>RollerContact</code>, one per roller):
+(<a href=\"modelica://OmniWheels.Wheels.BaseClasses.RollerContact\">BaseClasses.RollerContact</a>, one per roller):
 </p>
 <pre>
   fz = if min(cosBeta[i] - cosBeta[i-1], cosBeta[i] - cosBeta[i+1], p/R) &gt; 0

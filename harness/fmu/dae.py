@@ -42,7 +42,7 @@ class Scalar:
     """One scalar variable of the flattened model."""
 
     name: str
-    role: str  # "state", "algebraic", "parameter", "dependent", "constant", "output"
+    role: str  # "state", "algebraic", "parameter", "dependent", "constant"; "alias" once eliminated
     symbol: ca.MX | None
     start: float = 0.0
     start_expr: ca.MX | None = None  # start value that depends on parameters
@@ -119,10 +119,6 @@ _UNARY_MATH: dict[str, Callable[[Any], Any]] = {
 
 def _is_num(v: Value) -> bool:
     return isinstance(v, (int, float, bool, np.integer, np.floating, np.bool_))
-
-
-def _num(v: Value) -> float:
-    return float(v)
 
 
 def _fold(f: Callable[..., Any], *args: Value) -> Value:

@@ -1,0 +1,34 @@
+within OmniWheels.Wheels.BaseClasses;
+model RollerContact
+  "Normal force of one roller: penetration of its profile, only inside its sector |beta| < pi/n"
+  parameter Units.TranslationalSpringConstant cz "Vertical contact stiffness";
+  parameter Units.TranslationalDampingConstant dz "Vertical contact damping";
+  parameter Units.Radius R "Wheel radius (scales the penetration in the contact condition)";
+  input Real cosBeta(unit="1") "cos of the angle between the roller's spoke and the downward direction";
+  input Real cosBetaPrev(unit="1") "cosBeta of the previous roller";
+  input Real cosBetaNext(unit="1") "cosBeta of the next roller";
+  input Units.Length p "Penetration of the roller's profile into the ground";
+  input Units.Velocity pDot "Penetration rate";
+  output Units.Force fz "Normal force of the ground on the roller (>= 0)";
+equation
+  // One plain relation: the roller touches while it is the lowest one (inside
+  // its sector |beta| < pi/n: its spoke is nearer the downward direction than
+  // its neighbours') and below the ground. Its zero crossings (hand-over,
+  // touch-down, lift-off) are state events; the noEvent inside only keeps min()
+  // from adding more. At a hand-over the leaving and the entering roller test
+  // the same difference with opposite signs, so both switch at one instant.
+  fz = if noEvent(min(min(cosBeta - cosBetaPrev, cosBeta - cosBetaNext), p/R)) > 0 then
+    noEvent(max(cz*p + dz*pDot, 0)) else 0;
+  annotation (Documentation(info="<html>
+<p>
+The normal force of one roller of an
+<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>:
+a spring and damper on the penetration <code>p</code> of the roller's profile,
+that never pull and act only while the roller is the lowest one, i.e. inside
+its sector |beta| &lt; pi/n. The condition is one plain relation, so touch-down,
+lift-off and the hand-over to the next roller are state events located by the
+solver; at a hand-over the leaving and the entering roller test the same
+difference with opposite signs and switch at one instant.
+</p>
+</html>"));
+end RollerContact;
