@@ -311,6 +311,18 @@ no gap and no overlap of the two contacts. (A test against <code>cos(pi/n)</code
 per roller would switch the two rollers at instants that differ by the
 root-finding tolerance, leaving microseconds without contact.)
 </p>
+<p>
+<strong>Hand-over transient.</strong> The entering roller's tire starts
+undeflected (its deflection states relaxed while it was out of contact), so at
+every hand-over the friction force drops and builds up again with the
+first-order dynamics of eq. (2), within a fraction of a millisecond for the
+default stiff roller tread (<code>rollerData.cx = cy = 1e7</code> N/m). This
+is the force side of the wheel's bumpiness; it costs about 3% of the
+revolution-averaged force against the
+<a href=\"modelica://OmniWheels.Wheels.SingleRollerWheel\">SingleRollerWheel</a>.
+A softer tread (the car-tire 1e5 N/m) makes the build-up longer than a roller
+pitch.
+</p>
 
 <h4>Forces</h4>
 <p>
