@@ -258,7 +258,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     # Newton residuals together, into buffers allocated once.
     read = _Reader(instance, is_fmi3, list(vrs) + [m[0] for m in monitors] + [r[0] for r in residuals])
     n_out, n_mon = len(vrs), len(monitors)
-    worst_residual = [0.0, ""]
+    worst_residual: list[float | str] = [0.0, ""]
 
     def sample(t: float) -> None:
         values = read()
@@ -276,7 +276,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         if residuals:
             res = np.abs(values[n_out + n_mon:])
             k = int(np.argmax(res))
-            if res[k] > worst_residual[0]:
+            if res[k] > float(worst_residual[0]):
                 worst_residual[:] = [float(res[k]), residuals[k][1]]
 
     t = t0
@@ -319,9 +319,9 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         elif on_grid or isclose(t, t1):
             sample(t)
 
-    if worst_residual[0] > NEWTON_RESIDUAL_LIMIT:
+    if float(worst_residual[0]) > NEWTON_RESIDUAL_LIMIT:
         raise SimulationError(name, "fmu", f"the Newton iteration for {worst_residual[1]} did not converge "
-                              f"(residual {worst_residual[0]:.3g})")
+                              f"(residual {float(worst_residual[0]):.3g})")
     data = np.asarray(rows, dtype=float)
     return Result(
         time=np.asarray(times, dtype=float),

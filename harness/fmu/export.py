@@ -30,6 +30,7 @@ import sys
 import tempfile
 import time
 import zipfile
+from importlib import metadata
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -73,9 +74,8 @@ def model_identifier(model: str) -> str:
 
 
 def _versions() -> str:
-    import rumoca
-
-    return f"rumoca={getattr(rumoca, '__version__', '?')};casadi={ca.__version__};fmpy={fmpy.__version__}"
+    """The versions of the tools an FMU depends on (part of its cache key)."""
+    return ";".join(f"{name}={metadata.version(name)}" for name in ("rumoca", "casadi", "fmpy"))
 
 
 def _exporter_hash() -> str:
