@@ -156,7 +156,11 @@ def simulate(
     try:
         r = handle.simulate(t=(t0, t1), dt=dt, config=config)
     except rumoca.RumocaError as exc:
-        raise SimulationError(model, ROUTE, str(exc)) from exc
+        detail = str(exc)
+        if "structurally singular" in detail:
+            detail += (" (Rumoca's simulator does not reduce the DAE index, which a wheel that differentiates"
+                       " its carrier position needs: use the FMU route, --route fmu)")
+        raise SimulationError(model, ROUTE, detail) from exc
     except (ValueError, RuntimeError) as exc:
         raise SimulationError(model, ROUTE, f"{type(exc).__name__}: {exc}") from exc
     time = r.time
