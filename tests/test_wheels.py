@@ -235,3 +235,21 @@ def test_bad_wheel_input_stops_the_native_route_too(params: dict[str, float], me
     with pytest.raises(SimulationError, match="assert failed at t=0") as info:
         native.simulate(COASTING, params=params, stop_time=0.1)
     assert message in str(info.value)
+
+
+@pytest.mark.parametrize("rig, tol", [(SRW_RIG, 1e-6), (REGULAR_RIG, 1e-6),
+                                      # hand-over events are located a few ns apart in the two runs
+                                      ("OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig", 1e-4)],
+                         ids=["single_roller", "regular", "individual_roller"])
+def test_a_yawed_rig_gives_the_same_wheel_forces_rotated(rig: str, tol: float) -> None:
+    """Turning carrier and travel direction together about z changes nothing but the world axes."""
+    yaw, travel = 0.7, 0.25
+    base = simulate_model(rig, params={"travelAngle": travel}, tolerance=1e-9)
+    turned = simulate_model(rig, params={"travelAngle": travel + yaw, "carrier.yaw": yaw}, tolerance=1e-9)
+    scale = np.max(np.abs(base["wheel.fGround[1]"])) + np.max(np.abs(base["wheel.fGround[2]"]))
+    for name in ("wheel.fGround[3]", "drive.tau", "wheel.vx", "wheel.vy"):
+        np.testing.assert_allclose(turned[name], base[name], atol=tol * max(scale, 1.0), err_msg=name)
+    c, s = math.cos(yaw), math.sin(yaw)
+    fx, fy = base["wheel.fGround[1]"], base["wheel.fGround[2]"]
+    np.testing.assert_allclose(turned["wheel.fGround[1]"], c * fx - s * fy, atol=tol * scale)
+    np.testing.assert_allclose(turned["wheel.fGround[2]"], s * fx + c * fy, atol=tol * scale)
