@@ -421,9 +421,14 @@ def _native_cell(r: ModelReport) -> str:
     return notes[0].removeprefix("native: ") if notes else "–"
 
 
+def _tolerance_text(tolerance: float | None) -> str:
+    """How the report names the tolerance the models ran at."""
+    return "the experiment annotation's" if tolerance is None else f"{tolerance:g}"
+
+
 def _verification_table(reports: list[ModelReport], tolerance: float | None) -> list[str]:
     """Part 1 of report.md: the verification models against their oracles."""
-    tol = "the experiment annotation's" if tolerance is None else f"{tolerance:g}"
+    tol = _tolerance_text(tolerance)
     lines = [
         "## Verification models",
         "",
@@ -449,7 +454,7 @@ def _verification_table(reports: list[ModelReport], tolerance: float | None) -> 
 
 def _example_table(reports: list[ModelReport], tolerance: float | None) -> list[str]:
     """Part 2 of report.md: the library's examples, FMU route against the native route."""
-    tol = "the experiment annotation's" if tolerance is None else f"{tolerance:g}"
+    tol = _tolerance_text(tolerance)
     lines = [
         "## Examples",
         "",
