@@ -67,6 +67,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"{args.model}.{args.route}.csv"
     result.to_csv(path)
+    for warning in result.warnings:
+        print(f"{args.model}: {warning}", file=sys.stderr)
     span = result.time[-1] - result.time[0]
     print(f"{args.model} ({args.route}): {len(result.time)} points, {span:g} s of model time in {seconds:.2f} s "
           f"(real-time factor {span / seconds:.1f}) -> {path}")

@@ -31,13 +31,15 @@ class Result:
 
     ``time`` is non-decreasing (events may repeat a time point); every array
     in ``signals`` has the same length as ``time``. ``model`` and ``route``
-    say where the result comes from.
+    say where the result comes from; ``warnings`` holds the messages of the
+    model's warning-level assertions that failed during the run (with the time).
     """
 
     time: np.ndarray
     signals: dict[str, np.ndarray] = field(default_factory=dict)
     model: str = ""
     route: str = ""
+    warnings: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         """Convert to float arrays and check the lengths."""
@@ -92,7 +94,8 @@ class Result:
 
     def select(self, names: Iterable[str]) -> Result:
         """A new Result with only the given signals (raises KeyError for a missing one)."""
-        return Result(self.time.copy(), {n: self[n].copy() for n in names if n != "time"}, self.model, self.route)
+        return Result(self.time.copy(), {n: self[n].copy() for n in names if n != "time"}, self.model, self.route,
+                      list(self.warnings))
 
     def to_csv(self, path: Path | str) -> Path:
         """Write the result in the MSL reference-results CSV layout; returns the path."""

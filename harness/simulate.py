@@ -131,7 +131,7 @@ def simulate_fmu(
     # Assertion flags and Newton residual monitors are read with every sample.
     monitors = [(variables[f"__assert_{k}"].valueReference,  # type: ignore[attr-defined]
                  a["message"], [variables[f"__assert_{k}_{j}"].valueReference  # type: ignore[attr-defined]
-                                for j in range(a["arguments"])])
+                                for j in range(a["arguments"])], a.get("level", "error"))
                 for k, a in enumerate(side.get("asserts", []))]
     residuals = [(variables[f"__residual_{k}"].valueReference, names)  # type: ignore[attr-defined]
                  for k, names in enumerate(side.get("residuals", []))]
@@ -259,6 +259,8 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     read = _Reader(instance, is_fmi3, list(vrs) + [m[0] for m in monitors] + [r[0] for r in residuals])
     n_out, n_mon = len(vrs), len(monitors)
     worst_residual: list[float | str] = [0.0, ""]
+    warnings: list[str] = []
+    warned: set[int] = set()
 
     def sample(t: float) -> None:
         values = read()
@@ -267,12 +269,18 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         flags = values[n_out:n_out + n_mon]
         if n_mon and np.any(flags > 0.5):
             failed = []
-            for (_, message, arg_vrs), flag in zip(monitors, flags):
-                if flag > 0.5:
-                    args = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
+            for k, ((_, message, arg_vrs, level), flag) in enumerate(zip(monitors, flags)):
+                if flag <= 0.5 or k in warned:
+                    continue
+                args = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
+                if level == "warning":
+                    warned.add(k)  # said once, at the first instant it holds
+                    warnings.append(f"warning at t = {t:.9g}: {message.format(*args)}")
+                else:
                     failed.append(message.format(*args))
-            # every assertion that fails at this instant, not just the first
-            raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
+            if failed:
+                # every assertion that fails at this instant, not just the first
+                raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
         if residuals:
             res = np.abs(values[n_out + n_mon:])
             k = int(np.argmax(res))
@@ -328,6 +336,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         signals={n: data[:, i] for i, n in enumerate(outputs)},
         model=name,
         route="fmu",
+        warnings=warnings,
     )
 
 

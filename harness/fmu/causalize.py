@@ -13,8 +13,11 @@ Three steps that neither Rumoca nor CasADi do for us:
    solved for a state it contains linearly with a constant coefficient, and
    that state's derivative becomes the total time derivative of the solution.
    A constraint hidden behind ``der(x) = f(states, time)`` (an ideal speed
-   source on an inertia) is exposed by substituting ``f``.  Constraints
-   nonlinear in all their states (a full Pantelides case) are refused.
+   source on an inertia) is exposed by substituting ``f``, and one hidden
+   behind algebraics that are explicit functions of the states (a rotation
+   matrix, a command computed by signal blocks) by substituting them first.
+   Constraints nonlinear in all their states (a full Pantelides case) are
+   refused.
 3. **Block sorting** (:func:`causalize`).  The unknowns (state derivatives
    and algebraic variables) are matched to equations and put into
    block-triangular form (``Sparsity.btf``).  Each block is solved in order:
@@ -27,6 +30,7 @@ Three steps that neither Rumoca nor CasADi do for us:
 
 from __future__ import annotations
 
+import heapq
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -61,19 +65,28 @@ def _parameter_names(flat: FlatModel) -> set[str]:
 
 
 def _substitute_all(flat: FlatModel, syms: list[ca.MX], vals: list[ca.MX]) -> None:
-    """Replace ``syms`` by ``vals`` in every equation and event expression."""
+    """Replace ``syms`` by ``vals`` in every equation and event expression, in one pass."""
     if not syms:
         return
-    sv, vv = ca.vertcat(*syms), ca.vertcat(*vals)
-    flat.equations = list(ca.vertsplit(ca.substitute(ca.vertcat(*flat.equations), sv, vv))) if flat.equations else []
+    exprs: list[ca.MX] = list(flat.equations)
     for z in flat.zero_crossings:
-        z.expression = ca.substitute(z.expression, sv, vv)
+        exprs.append(z.expression)
     for a in flat.assertions:
-        a.violated = ca.substitute(a.violated, sv, vv)
-        a.arguments = [ca.substitute(x, sv, vv) for x in a.arguments]
+        exprs.append(a.violated)
+        exprs.extend(a.arguments)
     for r in flat.reinits:
-        r.condition = ca.substitute(r.condition, sv, vv)
-        r.value = ca.substitute(r.value, sv, vv)
+        exprs += [r.condition, r.value]
+    if not exprs:
+        return
+    out = iter(ca.substitute(exprs, syms, vals))
+    flat.equations = [next(out) for _ in flat.equations]
+    for z in flat.zero_crossings:
+        z.expression = next(out)
+    for a in flat.assertions:
+        a.violated = next(out)
+        a.arguments = [next(out) for _ in a.arguments]
+    for r in flat.reinits:
+        r.condition, r.value = next(out), next(out)
 
 
 def eliminate_alias_algebraics(flat: FlatModel) -> dict[str, ca.MX]:
@@ -312,6 +325,97 @@ def substitute_explicit_derivatives(flat: FlatModel) -> None:
         flat.equations[k] = eq
 
 
+def substitute_explicit_algebraics(flat: FlatModel, aliases: dict[str, ca.MX]) -> int:
+    """Substitute the algebraics that the equations give explicitly in states, time and parameters.
+
+    An equation without derivatives in which a single algebraic is left
+    unknown must determine that algebraic in every matching (a forced
+    assignment); once it is solved, the next equation may be down to one.
+    Repeating this peels off the explicit part of the model, e.g. a rotation
+    matrix computed from a body's angles, or a speed command computed from
+    ``time`` by signal blocks.  Substituting the solutions into the rest
+    exposes the constraints hidden behind them: ``carrier.r_0 = r + T*d`` with
+    ``T`` an algebraic becomes a constraint between states, and ``der(phi) =
+    wRef`` with ``wRef`` a function of time an explicit derivative, which
+    :func:`eliminate_alias_states` and :func:`substitute_explicit_derivatives`
+    then reduce.  Only equations linear in their unknown are solved (as a 1x1
+    linear block of :func:`causalize` would be).  The solved algebraics become
+    aliases (recorded in ``aliases``).  Returns how many were solved.
+    """
+    derivative_names = {str(d) for d in flat.derivatives.values()}
+    algebraic = {s.name: s for s in flat.of_role("algebraic")}
+    unknowns_of: list[set[str]] = []
+    has_derivative: list[bool] = []
+    users: dict[str, list[int]] = {}
+    for k, eq in enumerate(flat.equations):
+        names = {str(v) for v in ca.symvar(eq)}
+        mine = names & algebraic.keys()
+        unknowns_of.append(mine)
+        has_derivative.append(bool(names & derivative_names))
+        for n in mine:
+            users.setdefault(n, []).append(k)
+    states = {s.name: s.symbol for s in flat.of_role("state")}
+
+    def priority(k: int) -> int:
+        """0: a definition; 1: it could also be a constraint on its states; 2: a non-constant coefficient.
+
+        When two equations are left with the same single unknown (``T13 =
+        f(angles)`` and ``r_0 = r + T*d``), one of them is a constraint; it must
+        be the one that holds a state with a constant coefficient (``r_0``),
+        which the index reduction can then solve for that state.
+        """
+        eq = flat.equations[k]
+        (name,) = unknowns_of[k]
+        coef = ca.jacobian(eq, algebraic[name].symbol)
+        if ca.symvar(coef):
+            return 2
+        mine = [states[str(v)] for v in ca.symvar(eq) if str(v) in states]
+        if mine and not all(ca.symvar(c) for c in ca.vertsplit(ca.jacobian(eq, ca.vertcat(*mine)).T)):
+            return 1
+        return 0
+
+    queue = [(priority(k), k) for k, u in enumerate(unknowns_of) if len(u) == 1 and not has_derivative[k]]
+    heapq.heapify(queue)
+    solved: dict[str, ca.MX] = {}
+    used: set[int] = set()
+    while queue:
+        _, k = heapq.heappop(queue)
+        if k in used or len(unknowns_of[k]) != 1:
+            continue
+        (name,) = unknowns_of[k]
+        sym = algebraic[name].symbol
+        eq = flat.equations[k]
+        coef = ca.jacobian(eq, sym)
+        if ca.depends_on(coef, sym) or (not ca.symvar(coef) and float(ca.evalf(coef)) == 0.0):
+            continue  # nonlinear in its unknown: left to the block solver
+        solved[name] = -ca.substitute(eq, sym, ca.MX(0.0)) / coef
+        used.add(k)
+        for j in users.get(name, []):
+            unknowns_of[j].discard(name)
+            if j not in used and len(unknowns_of[j]) == 1 and not has_derivative[j]:
+                heapq.heappush(queue, (priority(j), j))
+    if not solved:
+        return 0
+    syms = [algebraic[n].symbol for n in solved]
+    vals = list(solved.values())
+    # Each solution may name algebraics solved before it: resolve the chains
+    # (as many passes as they are deep).
+    while ca.depends_on(ca.vertcat(*vals), ca.vertcat(*syms)):
+        vals = ca.substitute(vals, syms, vals)
+    for name in solved:
+        algebraic[name].role = "alias"
+    keep = [k for k in range(len(flat.equations)) if k not in used]
+    flat.equations = [flat.equations[k] for k in keep]
+    flat.equation_origin = [flat.equation_origin[k] for k in keep]
+    _substitute_all(flat, syms, vals)
+    if aliases:
+        names = list(aliases)
+        rewritten = ca.substitute([aliases[n] for n in names], syms, vals)
+        aliases.update(zip(names, rewritten))
+    aliases.update({str(sym): val for sym, val in zip(syms, vals)})
+    return len(solved)
+
+
 def _unknowns(flat: FlatModel) -> tuple[list[Scalar], list[str], list[ca.MX]]:
     states = flat.of_role("state")
     names = [f"der({s.name})" for s in states] + [s.name for s in flat.of_role("algebraic")]
@@ -344,6 +448,7 @@ def _reduce_index(flat: FlatModel, aliases: dict[str, ca.MX]) -> None:
     """Alternate derivative substitution and constraint elimination until nothing changes."""
     while True:
         before = len(flat.of_role("state"))
+        substitute_explicit_algebraics(flat, aliases)
         substitute_explicit_derivatives(flat)
         aliases.update(eliminate_alias_states(flat, aliases))
         if not _has_constraint(flat) and len(flat.of_role("state")) == before:

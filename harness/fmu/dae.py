@@ -24,6 +24,7 @@ a silently different model.
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -76,6 +77,7 @@ class Assertion:
     violated: ca.MX
     message: str
     arguments: list[ca.MX] = field(default_factory=list)
+    level: str = "error"  # "warning": reported once, the simulation goes on
 
 
 @dataclass
@@ -115,6 +117,11 @@ _UNARY_MATH: dict[str, Callable[[Any], Any]] = {
     "atan": ca.atan, "sinh": ca.sinh, "cosh": ca.cosh, "tanh": ca.tanh, "exp": ca.exp,
     "log": ca.log, "log10": ca.log10, "sqrt": ca.sqrt,
 }
+
+
+# Marks where a run-time String(x) goes in an assert message (control characters
+# never appear in Modelica source text).
+_SLOT_OPEN, _SLOT_CLOSE = "\x02", "\x03"
 
 
 def _is_num(v: Value) -> bool:
@@ -411,6 +418,8 @@ class _Translator:
             for k, x in enumerate(values):
                 arr[k] = int(x) if float(x).is_integer() else float(x)
             return arr
+        if kind == "comprehension":
+            return self.comprehension(body["domain"], body["body"], env, no_event)
         if kind == "function_value":
             return env["__values__"][body["value"]]
         if kind == "string_conversion":
@@ -420,8 +429,38 @@ class _Translator:
             # String(x) of a run-time value: a placeholder filled in when the assertion fails.
             slots = env.setdefault("__string_args__", [])
             slots.append(_mx(value))
-            return "{" + str(len(slots) - 1) + "}"
+            return f"{_SLOT_OPEN}{len(slots) - 1}{_SLOT_CLOSE}"
         raise self.unsupported(f"expression node kind '{kind}'")
+
+    def comprehension(self, domain: int, body: int, env: dict[str, Any], no_event: bool) -> Value:
+        """An array constructor with iterators, ``{e for i in u, j in v}``.
+
+        As the specification defines it, the last iterator is the outermost
+        dimension: the example equals ``{{e for i in u} for j in v}``.  The
+        binders join those of enclosing for-equations or comprehensions.
+        """
+        binders = self.s["domains"][domain]["domain"]["binders"]
+        for b in binders:
+            if not all(isinstance(b.get(k, 1), int) for k in ("lower", "upper", "step")):
+                raise self.unsupported(f"array constructor over '{b.get('display_name')}' whose range is not constant")
+
+        def build(level: int, bound: dict[tuple[int, int], int]) -> Value:
+            if level < 0:
+                inner = dict(env)
+                inner["__binders__"] = bound
+                return self.eval(body, inner, no_event)
+            b = binders[level]
+            step = b.get("step", 1)
+            items = [build(level - 1, {**bound, (domain, b["id"]): v})
+                     for v in range(b["lower"], b["upper"] + (1 if step > 0 else -1), step)]
+            if items and isinstance(items[0], np.ndarray):
+                return np.stack(items)
+            arr = np.empty(len(items), dtype=object)
+            for k, it in enumerate(items):
+                arr[k] = it
+            return arr
+
+        return build(len(binders) - 1, dict(env.get("__binders__", {})))
 
     def coordinate(self, body: Any, env: dict[str, Any]) -> Value:
         if body == "time":
@@ -568,11 +607,35 @@ class _Translator:
             # Only assert messages use String(); a symbolic value is shown by name.
             v = args[0]
             return f"{float(v):g}" if _is_num(v) else f"<{v}>"
+        if name.startswith("promoted_cat") or name == "cat":
+            return self.concatenate(name, args)
         if name == "homotopy":
             return args[0]
         if name == "der":
             raise self.unsupported("der() of an expression (only der of a variable is supported)")
         raise self.unsupported(f"built-in function '{name}'")
+
+    def concatenate(self, name: str, args: list[Value]) -> Value:
+        """``cat(k, a, b, ...)`` and the matrix constructor ``[a, b; c, d]``.
+
+        Rumoca spells them ``promoted_cat<k>``: every operand is promoted to
+        at least ``k`` dimensions by trailing singleton dimensions (a vector
+        becomes a column, a scalar a 1x1 matrix), then they are joined along
+        dimension ``k``.
+        """
+        if name == "cat":
+            dim, operands = int(args[0]), args[1:]
+        else:
+            dim, operands = int(name[len("promoted_cat"):]), args
+        arrays = [np.asarray(a, dtype=object) if isinstance(a, np.ndarray) else np.array(a, dtype=object)
+                  for a in operands]
+        ndim = max([dim] + [a.ndim for a in arrays])
+        arrays = [a.reshape(a.shape + (1,) * (ndim - a.ndim)) for a in arrays]
+        try:
+            return np.concatenate(arrays, axis=dim - 1)
+        except ValueError as error:
+            raise self.unsupported(f"concatenation along dimension {dim} of arrays of shapes "
+                                   f"{[a.shape for a in arrays]} ({error})") from None
 
     def index(self, base: Value, subs: list[dict[str, Any]], env: dict[str, Any], no_event: bool) -> Value:
         if not isinstance(base, np.ndarray):
@@ -751,21 +814,28 @@ class _Translator:
         v = self.eval(node, env, True)
         text = v if isinstance(v, str) else str(v)
         args = env.get("__string_args__", [])
-        if not args:
-            text = text.replace("{", "{{").replace("}", "}}")
+        # Literal braces of the message are escaped; the slots become {k} for str.format.
+        text = text.replace("{", "{{").replace("}", "}}")
+        text = re.sub(f"{_SLOT_OPEN}(\\d+){_SLOT_CLOSE}", r"{\1}", text)
         return text, args
 
     def build_events(self) -> None:
         for action in self.s["event_actions"]:
             kind, body = next(iter(action["kind"].items()))
-            if kind == "assert":
+            if kind in ("assert", "warning"):
+                # An assert's guard is its violation; a warning (AssertionLevel.warning)
+                # has the guard "always" and carries the condition that must hold.
                 guard = self.condition(action["guard"])
+                if kind == "warning":
+                    holds = self.eval(body["condition"], {}, True)
+                    guard = (not holds) if _is_num(holds) else ca.logic_and(_mx(guard), ca.logic_not(holds))
                 msg, args = self.message(body["message"])
+                level = "error" if kind == "assert" else "warning"
                 if _is_num(guard):
                     if bool(guard):
-                        self.flat.assertions.append(Assertion(ca.MX(1.0), msg, args))
+                        self.flat.assertions.append(Assertion(ca.MX(1.0), msg, args, level))
                     continue
-                self.flat.assertions.append(Assertion(ca.if_else(guard, 1.0, 0.0), msg, args))
+                self.flat.assertions.append(Assertion(ca.if_else(guard, 1.0, 0.0), msg, args, level))
             elif kind == "reinitialize":
                 var = self.variables[body["state"]]
                 if self.shape(var):

@@ -147,7 +147,7 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
         dae.eq(sym, violated[k])
         for j in range(len(a.arguments)):
             dae.eq(dae.add(f"__assert_{k}_{j}", "output", "continuous", {}), arguments[(k, j)])
-        messages.append({"message": a.message, "arguments": len(a.arguments)})
+        messages.append({"message": a.message, "arguments": len(a.arguments), "level": a.level})
     residual_names = []
     for k, (names, _) in enumerate(em.nonlinear_residuals):
         sym = dae.add(f"__residual_{k}", "output", "continuous", {"description": f"Newton residual of {names}"})
@@ -179,6 +179,9 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
 def _patch_model_description(xml: str, em: ExplicitModel, options: ExportOptions) -> str:
     """Make CasADi's description pass fmpy validation and carry the experiment."""
     xml = xml.replace('variableNamingConvention="structured"', 'variableNamingConvention="flat"')
+    # The derivative code is dropped before compiling (_drop_derivative_code).
+    xml = xml.replace('providesDirectionalDerivatives="true"', 'providesDirectionalDerivatives="false"')
+    xml = xml.replace('providesAdjointDerivatives="true"', 'providesAdjointDerivatives="false"')
     starts = {s.name: s.start for s in em.states}
 
     def fix(match: re.Match[str]) -> str:
@@ -211,6 +214,33 @@ def _patch_model_description(xml: str, em: ExplicitModel, options: ExportOptions
     return xml
 
 
+def _generated_source(workdir: Path, identifier: str) -> Path:
+    """The model's C file that ``export_fmu`` wrote into ``workdir``."""
+    return workdir / f"{identifier}.c"
+
+
+def _drop_derivative_code(source: Path, identifier: str) -> None:
+    """Empty the forward and adjoint derivative functions CasADi generates beside the model.
+
+    They serve only ``fmi3GetDirectionalDerivative``/``fmi3GetAdjointDerivative``,
+    which neither the harness nor its CVode loop calls, and they are most of
+    the generated code: three times the model function for the four-wheel
+    individual-roller forklift (69 MB of C in all, about 190 s of gcc).  The
+    model description says the FMU provides neither, and a call returns an error.
+    """
+    text = source.read_text()
+    for kind in ("fwd1", "adj1"):
+        match = re.search(rf"int {kind}_{re.escape(identifier)}\([^)]*\)\s*{{\s*return (casadi_f\d+)\(", text)
+        if not match:
+            continue
+        impl = re.search(rf"^static int {match.group(1)}\(.*?\) {{\n", text, flags=re.M)
+        if not impl:
+            continue
+        end = text.index("\n}\n", impl.end())
+        text = text[:impl.end()] + "  return 1; /* derivatives not provided: see modelDescription.xml */" + text[end:]
+    source.write_text(text)
+
+
 def _rewrite_zip(path: Path, replacements: dict[str, bytes]) -> None:
     tmp = path.with_suffix(".tmp")
     with zipfile.ZipFile(path) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
@@ -239,6 +269,7 @@ def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) 
             files = dae.export_fmu({"no_warning": True, "with_serialization": False})
         except RuntimeError as error:
             raise UnsupportedConstructError(model, f"CasADi could not export the equations: {error}") from None
+        _drop_derivative_code(_generated_source(workdir, identifier), identifier)
         compile_opts: dict[str, object] = {"include_dirs": [include]}
         with _captured_output() as compiler_output:
             try:
