@@ -544,10 +544,8 @@ BAD = {
     "rollingResistance_negative": (
         "rollingResistance", -0.01,
         "rollingResistance = -0.01 is invalid: the rolling resistance coefficient must be >= 0"),
-    "contact_stiffness_negative": (
-        "rollerData.cz", -1.0, "rollerData.cz = -1 N/m is invalid: the vertical contact stiffness must be >= 0"),
-    "contact_damping_negative": (
-        "rollerData.dz", -1.0, "rollerData.dz = -1 N.s/m is invalid: the vertical contact damping must be >= 0"),
+    "contact_stiffness_negative": ("cz", -1.0, "cz = -1 N/m is invalid: the vertical contact stiffness must be >= 0"),
+    "contact_damping_negative": ("dz", -1.0, "dz = -1 N.s/m is invalid: the vertical contact damping must be >= 0"),
     "roller_stiffness_negative": (
         "rollerData.cx", -1.0, "rollerData.cx = -1 N/m is invalid: the tire stiffness must be >= 0"),
     "roller_table_invalid": (
@@ -560,7 +558,7 @@ BAD_IDS = list(BAD)
 # are checked through the source variants of SOURCE_BAD.
 BAD_FMU = {"profile_above_wheel_radius": "profileRadius", "rollerAngle_90deg": "rollerAngle",
            "rollerInertia_zero": "wheel.rollerInertia", "rollingResistance_negative": "wheel.rollingResistance",
-           "contact_stiffness_negative": "wheel.rollerData.cz", "roller_table_invalid": "wheel.rollerData.yNom.sS"}
+           "contact_stiffness_negative": "wheel.cz", "roller_table_invalid": "wheel.rollerData.yNom.sS"}
 
 
 @pytest.mark.parametrize("case", BAD_IDS, ids=BAD_IDS)

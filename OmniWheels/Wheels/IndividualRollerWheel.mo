@@ -3,8 +3,6 @@ model IndividualRollerWheel
   "Omni/Mecanum wheel of nRollers freely spinning rollers on a driven hub, each with its own contact and tire forces (paper, section 2.3.1)"
   extends OmniWheels.Wheels.Interfaces.PartialOmniWheel;
 
-  parameter Integer nRollers(min=3) = 8 "Number of rollers n (>= 3)"
-    annotation (Dialog(group="Geometry"));
   parameter Units.Length R0 = 0.75*R
     "Spoke length: distance from the wheel centre to each roller axis (0 < R0 < R); roller radius at its middle R - R0"
     annotation (Dialog(group="Geometry"));
@@ -20,8 +18,8 @@ model IndividualRollerWheel
   parameter Units.FrictionCoefficient rollingResistance = 0.005
     "Rolling resistance coefficient of a roller: resisting torque = rollingResistance*load*roller radius (>= 0)"
     annotation (Dialog(group="Rollers"));
-  parameter OmniWheels.Tires.Records.TireData rollerData(R0=R, cx=1e7, cy=1e7)
-    "Tire data of every roller's contact: x tables, cx, dx along the roller axis (as in SingleRollerWheel), y tables, cy, dy along the roller's rolling direction, cz, dz the contact (R0 unused)"
+  parameter OmniWheels.Tires.Records.TireData rollerData(R0=R, cx=1e7, cy=1e7, cz=cz, dz=dz)
+    "Tire data of every roller's contact: x tables, cx, dx along the roller axis (as in SingleRollerWheel), y tables, cy, dy along the roller's rolling direction; cz, dz from the wheel's cz, dz (R0 unused)"
     annotation (Dialog(group="Roller contact"));
 
   final parameter Units.Radius rRoller = R - R0 "Radius of a roller at its middle (R - R0)";
@@ -81,7 +79,7 @@ model IndividualRollerWheel
     each name="rollerData.y", each cName="rollerData.cy", each dName="rollerData.dy")
     "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)";
 
-  OmniWheels.Wheels.BaseClasses.RollerContact contact[nRollers](each cz=rollerData.cz, each dz=rollerData.dz, each R=R)
+  OmniWheels.Wheels.BaseClasses.RollerContact contact[nRollers](each cz=cz, each dz=dz, each R=R)
     "Normal force of each roller";
 
 protected
@@ -111,10 +109,6 @@ equation
     + " kg.m2 is invalid: the roller inertia must be > 0");
   assert(rollerFriction >= 0, "rollerFriction = " + String(rollerFriction)
     + " N.m.s/rad is invalid: the roller bearing friction must be >= 0");
-  assert(rollerData.cz >= 0, "rollerData.cz = " + String(rollerData.cz)
-    + " N/m is invalid: the vertical contact stiffness must be >= 0");
-  assert(rollerData.dz >= 0, "rollerData.dz = " + String(rollerData.dz)
-    + " N.s/m is invalid: the vertical contact damping must be >= 0");
   assert(rollingResistance >= 0, "rollingResistance = " + String(rollingResistance)
     + " is invalid: the rolling resistance coefficient must be >= 0");
 
@@ -290,8 +284,8 @@ The penetration of roller <code>i</code> is the depth of the lowest point of its
 profile below the ground, <code>p = profileRadius*nPerp - (h + (R -
 profileRadius)*u_i[3])</code> (<code>nPerp = 1</code> for a level carrier), its
 rate <code>pDot = -vz + (R - profileRadius)*omega*t_i[3]</code>. The normal force is
-the spring-damper of the tire data (<code>rollerData.cz</code>,
-<code>rollerData.dz</code>) that never pulls, and only while the roller is
+the spring-damper of the wheel's contact (<code>cz</code>,
+<code>dz</code>, also in <code>rollerData</code>) that never pulls, and only while the roller is
 inside its sector <code>|beta_i| &lt; pi/n</code>, i.e. while its spoke is nearer
 the downward direction than both neighbours' spokes
 (<a href=\"modelica://OmniWheels.Wheels.BaseClasses.RollerContact\">BaseClasses.RollerContact</a>, one per roller):
@@ -380,7 +374,7 @@ the hub's does in PartialWheel.
 <tr><td>rollerInertia</td><td>inertia of one roller about its axis</td><td>&gt; 0</td></tr>
 <tr><td>rollerFriction</td><td>viscous friction of a roller's bearing</td><td>&gt;= 0</td></tr>
 <tr><td>rollingResistance</td><td>rolling resistance coefficient of a roller (resisting torque / (load*radius))</td><td>&gt;= 0</td></tr>
-<tr><td>rollerData</td><td>tire data of each roller's contact (change with <code>rollerData(cz=..., xNom(dF0=...))</code>)</td><td>as TireData</td></tr>
+<tr><td>rollerData</td><td>tire data of each roller's contact (change with <code>rollerData(cx=..., xNom(dF0=...))</code>; the contact with the wheel's <code>cz</code>, <code>dz</code>)</td><td>as TireData</td></tr>
 </table>
 <p>
 The geometry must also leave the rollers a radius at their ends:

@@ -3,7 +3,7 @@ model SingleRollerWheel
   "Omni/Mecanum wheel as one tire whose force acts only along the roller axis (paper, section 2.3.2)"
   extends OmniWheels.Wheels.Interfaces.PartialOmniWheel;
 
-  OmniWheels.Wheels.BaseClasses.RollerAxisTire tire(rollerAngle=rollerAngle, data(R0=R))
+  OmniWheels.Wheels.BaseClasses.RollerAxisTire tire(rollerAngle=rollerAngle, data(R0=R, cz=cz, dz=dz))
     "Tire with force along We_fw only (change its data with tire(data(...)))"
     annotation (Placement(transformation(extent={{-20,-60},{20,-20}})));
 
