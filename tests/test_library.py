@@ -287,7 +287,7 @@ def _untyped_real_parameters(path: Path) -> list[str]:
     """Declarations ``parameter Real x`` without a unit (dimensionless ones must say unit="1")."""
     text = mask(path.read_text(encoding="utf-8"))
     found = []
-    for m in re.finditer(r"\bparameter\s+Real\s+(\w+)\s*(\([^;]*?\))?", text):
+    for m in re.finditer(r"\bparameter\s+Real\s+(\w+)\s*(?:\[[^\]]*\])?\s*(\([^;]*?\))?", text):
         modifiers = m.group(2) or ""
         if "unit" not in modifiers:
             found.append(m.group(1))

@@ -1,0 +1,36 @@
+within OmniWheels.Examples.BaseClasses;
+partial model PartialKiwiRollersExample
+  "The kiwi robot on individual-roller omni-wheels driven through eq. (9): an extending example adds the command"
+  extends OmniWheels.Icons.Example;
+
+  parameter Integer nRollers(min=3) = 6 "Rollers per wheel";
+
+  OmniWheels.Platforms.Kinematics.KiwiInverse inverse(r=platform.r, R=platform.R) "Eq. (9): wheel speed commands"
+    annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
+  OmniWheels.Platforms.KiwiPlatform platform(nRollers=nRollers,
+    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel)
+    "The kiwi robot on individual-roller omni-wheels (ideal speed drives)"
+    annotation (Placement(transformation(extent={{20,-20},{60,20}})));
+
+  Units.Velocity vxRef = inverse.vx "Commanded velocity of the platform centre along the platform x axis";
+  Units.Velocity vyRef = inverse.vy "Commanded velocity of the platform centre along the platform y axis";
+  Units.AngularVelocity OmegaRef = inverse.Omega "Commanded yaw rate";
+
+equation
+  connect(inverse.w, platform.wRef) annotation (Line(points={{-9,0},{16,0}}, color={0,0,127}));
+
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-36,-24},{-4,-34}}, textColor={0,0,0}, textString="eq. (9)"),
+      Text(extent={{20,-24},{60,-34}}, textColor={0,0,0}, textString="kiwi robot, rollers")}),
+    Documentation(info="<html>
+<p>
+<a href=\"modelica://OmniWheels.Examples.BaseClasses.PartialKiwiExample\">PartialKiwiExample</a>
+with the wheels swapped by one <code>redeclare</code> for
+<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>s
+of <code>nRollers</code> rollers each. An omni-wheel's rollers keep their axes along
+the wheel's forward direction whatever the hub angle, so eq. (9) holds for them
+as for the single-roller wheel: no finite-roller factor.
+</p>
+</html>"));
+end PartialKiwiRollersExample;

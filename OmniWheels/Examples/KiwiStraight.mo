@@ -1,0 +1,23 @@
+within OmniWheels.Examples;
+model KiwiStraight
+  "Kiwi robot driving straight ahead at 0.5 m/s"
+  extends OmniWheels.Examples.BaseClasses.PartialKiwiExample;
+
+  OmniWheels.Platforms.Sources.BodyVelocity command(vx0=0.5) "Constant body velocity, ramped up from rest in 0.5 s"
+    annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+
+equation
+  connect(command.vx, inverse.vx) annotation (Line(points={{-59,6},{-32,6}}, color={0,0,127}));
+  connect(command.vy, inverse.vy) annotation (Line(points={{-59,0},{-32,0}}, color={0,0,127}));
+  connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
+
+  annotation (
+    experiment(StartTime=0, StopTime=5, Interval=0.01, Tolerance=1e-6),
+    Documentation(info="<html>
+<p>
+The reference kiwi robot (<a href=\"modelica://OmniWheels.Platforms.KiwiPlatform\">KiwiPlatform</a>) from rest, with
+<a href=\"modelica://OmniWheels.Platforms.Sources.BodyVelocity\">BodyVelocity</a>:
+a straight drive along the platform x axis: by eq. (9) wheels 1 and 2 turn at 5 rad/s and wheel 3 at -10 rad/s; plot <code>platform.x</code>, <code>platform.y</code>, <code>platform.psi</code>.
+</p>
+</html>"));
+end KiwiStraight;

@@ -1,0 +1,12 @@
+within OmniWheels.Platforms;
+package Functions "Functions of the platform models: mass properties, finite-roller factor"
+  extends OmniWheels.Icons.Package;
+  annotation (Documentation(info="<html>
+<p>
+<a href=\"modelica://OmniWheels.Platforms.Functions.pointMassInertia\">pointMassInertia</a>
+gives the parallel-axis term by which the chassis adds its wheels and its load to its
+inertia; <a href=\"modelica://OmniWheels.Platforms.Functions.finiteRollerFactor\">finiteRollerFactor</a>
+the factor k(n) of the kinematics of an individual-roller Mecanum wheel.
+</p>
+</html>"));
+end Functions;

@@ -1,0 +1,179 @@
+within OmniWheels.Platforms.Interfaces;
+partial model PartialPlatform
+  "Rigid chassis on nWheels omnidirectional wheels with a speed drive each: wheel speed commands in, pose, velocities and wheel speeds out"
+  extends OmniWheels.Icons.Platform;
+
+  parameter Integer nWheels(min=1) "Number of wheels"
+    annotation (Dialog(group="Layout"));
+  parameter Units.Position wheelPositions[nWheels, 2]
+    "Position {x, y} of each wheel centre from the platform centre, platform axes"
+    annotation (Dialog(group="Layout"));
+  parameter Units.Angle wheelYaws[nWheels]
+    "Direction in which each wheel rolls forward (positive spin), from the platform x axis about z"
+    annotation (Dialog(group="Layout"));
+  parameter Units.Angle rollerAngles[nWheels] "Roller angle delta of each wheel (eq. 4)"
+    annotation (Dialog(group="Layout"));
+
+  parameter Units.Radius R "Wheel radius (> 0)" annotation (Dialog(group="Wheels"));
+  parameter Units.Inertia J "Spin inertia of each wheel about its axle, hub and rollers (> 0)"
+    annotation (Dialog(group="Wheels"));
+  parameter Units.RotationalDampingConstant dBearing = 0 "Viscous friction of each axle bearing (>= 0)"
+    annotation (Dialog(group="Wheels"));
+  parameter Integer nRollers(min=3) = 6
+    "Rollers per wheel, used when the wheels are redeclared as IndividualRollerWheel (>= 3)"
+    annotation (Dialog(group="Wheels"));
+  parameter Units.Mass mWheel "Mass of each wheel, hub and rollers (>= 0), carried by the chassis"
+    annotation (Dialog(group="Wheels"));
+  parameter Units.TranslationalSpringConstant contactStiffness = 1e6
+    "Vertical stiffness of each wheel's contact with the ground (a stiff tread, unlike a car tire) (>= 0)"
+    annotation (Dialog(group="Wheels"));
+  parameter Units.TranslationalDampingConstant contactDamping = 3000
+    "Vertical damping of each wheel's contact with the ground (>= 0)"
+    annotation (Dialog(group="Wheels"));
+
+  parameter Units.Mass mBody "Mass of the chassis itself, without wheels and load (> 0)"
+    annotation (Dialog(group="Chassis"));
+  parameter Units.Position rBody[3] "Centre of mass of the chassis itself from the platform centre, platform axes"
+    annotation (Dialog(group="Chassis"));
+  parameter Units.Inertia IBody[3, 3]
+    "Inertia tensor of the chassis itself about its centre of mass, platform axes (symmetric, positive definite)"
+    annotation (Dialog(group="Chassis"));
+  parameter Units.Mass mLoad = 0 "Mass of the point load (>= 0)" annotation (Dialog(group="Load"));
+  parameter Units.Position rLoad[3] = {0, 0, 0} "Position of the point load from the platform centre, platform axes"
+    annotation (Dialog(group="Load"));
+
+  parameter Units.Position position0[2] = {0, 0} "Position {x, y} of the platform centre at the start, world axes"
+    annotation (Dialog(group="Initialization"));
+  parameter Units.Angle psi0 = 0 "Yaw of the platform at the start" annotation (Dialog(group="Initialization"));
+  parameter Units.Velocity velocity0[2] = {0, 0}
+    "Velocity {vx, vy} of the platform centre at the start, platform axes (at rest by default)"
+    annotation (Dialog(group="Initialization"));
+  parameter Units.AngularVelocity Omega0 = 0 "Yaw rate at the start" annotation (Dialog(group="Initialization"));
+  parameter Units.Height zStart = R - (mBody + nWheels*mWheel + mLoad)*9.81/(nWheels*contactStiffness)
+    "Height of the platform centre (the wheel centres) at the start: the static deflection of equal wheel loads"
+    annotation (Dialog(group="Initialization"));
+
+  OmniWheels.Interfaces.RealInput wRef[nWheels](each final quantity="AngularVelocity", each final unit="rad/s")
+    "Wheel speed commands, one per wheel (positive rolls the wheel forward)"
+    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+  OmniWheels.Interfaces.RealOutput omega[nWheels](each final quantity="AngularVelocity", each final unit="rad/s")
+    "Wheel speeds about their axles (positive rolls the wheel forward)"
+    annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+
+  OmniWheels.Platforms.Components.RigidChassis chassis(
+    nMounts=nWheels,
+    rMount={{wheelPositions[i, 1], wheelPositions[i, 2], 0} for i in 1:nWheels},
+    mountYaw=wheelYaws, mBody=mBody, rBody=rBody, IBody=IBody, mWheel=mWheel, mLoad=mLoad, rLoad=rLoad,
+    position0={position0[1], position0[2], zStart}, psi0=psi0, vCentre0={velocity0[1], velocity0[2], 0},
+    w0={0, 0, Omega0}) "Chassis with the wheels' masses and the load"
+    annotation (Placement(transformation(extent={{40,40},{80,80}})));
+  replaceable OmniWheels.Wheels.SingleRollerWheel wheel[nWheels](
+    each R=R, each J=J, each dBearing=dBearing, rollerAngle=rollerAngles, each nRollers=nRollers,
+    each cz=contactStiffness, each dz=contactDamping)
+    constrainedby OmniWheels.Wheels.Interfaces.PartialOmniWheel(
+      each R=R, each J=J, each dBearing=dBearing, rollerAngle=rollerAngles, each nRollers=nRollers,
+      each cz=contactStiffness, each dz=contactDamping)
+    "The wheels (replaceable: IndividualRollerWheel by one redeclare)"
+    annotation (choicesAllMatching=true, Placement(transformation(extent={{40,-20},{80,20}})));
+  replaceable OmniWheels.Wheels.Drives.IdealSpeedDrive drive[nWheels]
+    constrainedby OmniWheels.Wheels.Interfaces.PartialSpeedDrive "A speed drive per wheel (replaceable)"
+    annotation (choicesAllMatching=true, Placement(transformation(extent={{-40,-20},{0,20}})));
+
+  Units.Position x "Position of the platform centre along world x";
+  Units.Position y "Position of the platform centre along world y";
+  Units.Angle psi "Heading: yaw of the platform x axis from world x";
+  Units.Velocity vx "Velocity of the platform centre along the platform x axis (eqs. 8/9)";
+  Units.Velocity vy "Velocity of the platform centre along the platform y axis (eqs. 8/9)";
+  Units.AngularVelocity Omega "Yaw rate der(psi) of the platform (eqs. 8/9)";
+  Units.Force Fz[nWheels] "Normal load of each wheel (the ground's vertical force on it)";
+
+equation
+  assert(R > 0, "R = " + String(R) + " m is invalid: the wheel radius must be > 0");
+  assert(J > 0, "J = " + String(J) + " kg.m2 is invalid: the wheel inertia must be > 0");
+  assert(mWheel >= 0, "mWheel = " + String(mWheel) + " kg is invalid: the wheel mass must be >= 0");
+
+  for i in 1:nWheels loop
+    connect(wRef[i], drive[i].wRef)
+      annotation (Line(points={{-120,0},{-44,0}}, color={0,0,127}));
+    connect(drive[i].flange, wheel[i].axle)
+      annotation (Line(points={{0,0},{40,0}}, color={0,0,0}));
+    connect(wheel[i].carrier, chassis.mount[i])
+      annotation (Line(points={{60,20},{60,40}}, color={95,95,95}, thickness=0.5));
+    omega[i] = wheel[i].omega;
+    Fz[i] = wheel[i].fGround[3];
+  end for;
+  x = chassis.rCentre[1];
+  y = chassis.rCentre[2];
+  psi = chassis.angles[1];
+  vx = cos(psi)*chassis.vCentre[1] + sin(psi)*chassis.vCentre[2];
+  vy = -sin(psi)*chassis.vCentre[1] + cos(psi)*chassis.vCentre[2];
+  Omega = der(psi);
+
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-40,-24},{0,-34}}, textColor={0,0,0}, textString="drive[nWheels]"),
+      Text(extent={{40,-24},{80,-34}}, textColor={0,0,0}, textString="wheel[nWheels]")}),
+    Documentation(info="<html>
+<p>
+What both platforms share: a
+<a href=\"modelica://OmniWheels.Platforms.Components.RigidChassis\">RigidChassis</a>
+that stands on <code>nWheels</code> omnidirectional wheels, each driven by a speed
+drive from the signal <code>wRef[i]</code>. The layout tables say where the wheel
+centres are (<code>wheelPositions</code>, platform axes), in which direction
+each wheel rolls forward (<code>wheelYaws</code>) and the roller angle of each
+(<code>rollerAngles</code>); an extending platform fills them in from its
+geometry.
+</p>
+<h4>Swapping parts</h4>
+<ul>
+<li><code>wheel</code> is a <code>replaceable SingleRollerWheel</code> constrained by
+<a href=\"modelica://OmniWheels.Wheels.Interfaces.PartialOmniWheel\">PartialOmniWheel</a>:
+<code>redeclare OmniWheels.Wheels.IndividualRollerWheel wheel</code> gives the
+platform individual-roller wheels with <code>nRollers</code> rollers each. The
+modifiers every wheel needs (<code>R</code>, <code>J</code>, <code>dBearing</code>,
+<code>rollerAngle</code>, <code>nRollers</code>, the contact <code>cz</code>,
+<code>dz</code>) stand both on the declaration and on its
+<code>constrainedby</code> clause: the specification applies the clause's
+modifiers to the default and to a redeclared wheel, but Rumoca only to a
+redeclared one, and OpenModelica drops the declaration's own modifiers on a
+redeclare. Written in both places they reach every wheel in every tool. Only
+modifiers of the constraining class may stand there (Rumoca keeps a
+declaration's modifiers on a redeclare and rejects those the new class lacks).</li>
+<li><code>drive</code> is a <code>replaceable IdealSpeedDrive</code> (the paper's)
+constrained by
+<a href=\"modelica://OmniWheels.Wheels.Interfaces.PartialSpeedDrive\">PartialSpeedDrive</a>:
+<code>redeclare OmniWheels.Wheels.Drives.SpeedControlledMotor drive(each tauMax=...)</code>
+gives torque-limited motors with a PI speed loop.</li>
+</ul>
+<h4>Outputs (the quantities of eqs. 8 and 9)</h4>
+<ul>
+<li><code>x</code>, <code>y</code>, <code>psi</code>: pose of the platform centre in
+world axes;</li>
+<li><code>vx</code>, <code>vy</code>: velocity of the platform centre in platform axes
+(the horizontal axes turned by <code>psi</code>), <code>Omega = der(psi)</code>;</li>
+<li><code>omega[i]</code>: the wheel speeds, <code>Fz[i]</code>: the wheel loads.</li>
+</ul>
+<p>
+<h4>Wheel contact</h4>
+<p>
+The wheels' vertical contact (<code>contactStiffness</code>, <code>contactDamping</code>)
+is that of a stiff robot tread, 1e6 N/m by default, not the 2e5 N/m of a car
+tire: a wheel rolls on Rill's dynamic radius <code>R - p/3</code>
+(<code>p</code> the static deflection), so a soft contact makes every wheel roll
+short of the <code>R</code> of the kinematic equations (by 1.2% for the forklift
+on 2e5 N/m, 0.25% on 1e6 N/m).
+</p>
+<h4>Start</h4>
+<p>
+The platform starts level, its centre at <code>position0</code> and the
+height <code>zStart</code> (the static deflection of equal wheel loads), so that
+it settles on its wheels within a few tenths of a second, at rest or, with
+<code>velocity0</code> and <code>Omega0</code>, already moving (a manoeuvre
+taken up in motion). The drives impose the wheel speeds from the start: a
+command that starts at full speed on a platform at rest slips the wheels until
+the body has caught up (for the forklift at 0.5 m/s and 0.3 rad/s: about 20 mm
+and 0.9&deg; behind the command after 0.1 s).
+</p>
+</p>
+</html>"));
+end PartialPlatform;
