@@ -31,13 +31,16 @@ class Result:
 
     ``time`` is non-decreasing (events may repeat a time point); every array
     in ``signals`` has the same length as ``time``. ``model`` and ``route``
-    say where the result comes from.
+    say where the result comes from; ``stats`` holds the solver's counters
+    where the route reports them (steps, right-hand sides, Jacobians, events,
+    Newton failures, seconds spent in the model).
     """
 
     time: np.ndarray
     signals: dict[str, np.ndarray] = field(default_factory=dict)
     model: str = ""
     route: str = ""
+    stats: dict[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         """Convert to float arrays and check the lengths."""

@@ -1,8 +1,10 @@
-"""The FMU route: Rumoca front end -> our causalisation -> CasADi FMI 3.0 ME FMU.
+"""The FMU routes: Rumoca front end -> our causalisation -> FMUs.
 
-``build_fmu(model)`` returns a cached FMU when neither the library sources,
-the options nor the tool versions changed; ``route.simulate`` in
-:mod:`harness.routes` runs it.
+``build_fmu(model)`` gives the CasADi FMI 3.0 Model Exchange FMU (integrated
+by :mod:`harness.simulate`); ``build_compiled(model)`` the FMI 2.0 and 3.0
+FMUs with Model Exchange and Co-Simulation and CVODE inside
+(:mod:`harness.fmu.compiled`, run by :mod:`harness.cosim`).  Both are cached
+while neither the library sources, the options nor the tools changed.
 """
 
 from __future__ import annotations
@@ -11,9 +13,10 @@ import time
 from pathlib import Path
 
 from harness import library, native
+from harness.fmu.compiled import CompiledInfo, compiled_cache_key, export_compiled, paths_for, read_counts
 from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
 
-__all__ = ["build_fmu", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE"]
+__all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE"]
 
 
 def build_fmu(
@@ -40,3 +43,24 @@ def build_fmu(
                          counts.get("event_indicators", -1), counts.get("nonlinear_blocks", -1))
     handle = native.load(model, library_file=library_file)
     return export_model(model, handle.to_dict("dae"), out, options)
+
+
+def build_compiled(
+    model: str,
+    *,
+    library_file: Path | None = None,
+    cache_dir: Path | None = None,
+    force: bool = False,
+) -> CompiledInfo:
+    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model``."""
+    t0 = time.perf_counter()
+    exp = native.experiment_of(model, library_file=library_file)
+    options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
+    root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
+    key = compiled_cache_key(model, library.source_hash(root), options)
+    out = paths_for(cache_dir or DEFAULT_CACHE, model, key)
+    if all(p.exists() for p in out.values()) and not force:
+        counts = read_counts(out["3.0"])
+        return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
+    handle = native.load(model, library_file=library_file)
+    return export_compiled(model, handle.to_dict("dae"), out, options)

@@ -1,0 +1,225 @@
+"""The compiled route: the Co-Simulation FMU's own CVODE steps, Python only between output points.
+
+:func:`simulate_cs` instantiates a compiled FMU (:mod:`harness.fmu.compiled`)
+as a Co-Simulation slave through fmpy's low-level API, sets the parameters
+and the solver settings (``solver.tolerance``, ``solver.maxStep``), and calls
+``doStep`` once per output interval.  Event times come from the FMU's
+``logEvents`` log category, the solver's counters from its ``solver.*``
+variables (``Result.stats``).  Any failure inside the FMU (an assertion, a
+CVODE error, invalid settings) is logged by the FMU with the model, the time
+and the cause, and raised here as :class:`~harness.errors.SimulationError`.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+from fmpy import extract, read_model_description
+
+from harness.errors import SimulationError
+from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
+from harness.result import Result
+from harness.simulate import EventLog, SolverOptions
+
+ROUTE = "cs"
+_EXCLUDED_KINDS = ("parameter", "calculatedParameter", "independent")
+
+
+class _Log:
+    """Collects what the FMU logs: event times and error messages."""
+
+    def __init__(self) -> None:
+        self.events: list[float] = []
+        self.errors: list[str] = []
+
+    def __call__(self, category: bytes | None, message: bytes | None, status: int) -> None:
+        text = (message or b"").decode("utf-8", "replace").replace("%%", "%")
+        cat = (category or b"").decode("utf-8", "replace")
+        if cat == "logEvents" and "event at t = " in text:
+            self.events.append(float(text.rsplit("=", 1)[1]))
+        elif status >= 2:
+            self.errors.append(text)
+
+
+def default_outputs(md) -> list[str]:
+    return [v.name for v in md.modelVariables
+            if v.type in ("Real", "Float64") and v.causality not in _EXCLUDED_KINDS
+            and not v.name.startswith(("__", "solver."))]
+
+
+def _slave(md, unzipdir: str, log: _Log):
+    """An instantiated Co-Simulation slave whose log goes to ``log``."""
+    if md.fmiVersion.startswith("3"):
+        from fmpy.fmi3 import FMU3Slave
+
+        fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                        instanceName="omniwheels")
+
+        def log3(env, status, category, message):  # noqa: ANN001 - ctypes callback
+            log(category, message, status)
+
+        fmu.instantiate(logMessage=log3)
+        fmu.setDebugLogging(True, ["logEvents"])
+        return fmu
+    from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                    instanceName="omniwheels")
+    callbacks = fmi2CallbackFunctions()
+
+    def log2(env, name, status, category, message):  # noqa: ANN001 - ctypes callback
+        log(category, message, status)
+
+    callbacks.logger = fmi2CallbackLoggerTYPE(log2)
+    fmu._omniwheels_callbacks = callbacks  # keep the callback alive as long as the instance
+    fmu.instantiate(callbacks=callbacks)
+    fmu.setDebugLogging(True, ["logEvents"])
+    return fmu
+
+
+def simulate_cs(
+    fmu: Path,
+    options: SolverOptions,
+    *,
+    start_values: Mapping[str, float] | None = None,
+    outputs: list[str] | None = None,
+    model: str = "",
+    events: EventLog | None = None,
+) -> Result:
+    """Run a compiled FMU's Co-Simulation interface on the output grid of ``options``."""
+    md = read_model_description(str(fmu))
+    name = model or md.modelName
+    if md.coSimulation is None:
+        raise SimulationError(name, ROUTE, f"{fmu} offers no Co-Simulation interface")
+    variables = {v.name: v for v in md.modelVariables}
+    values = dict(start_values or {})
+    unknown = sorted(set(values) - set(variables))
+    if unknown:
+        raise SimulationError(name, ROUTE, f"no variables named {unknown} in {fmu.name}")
+    fixed = sorted(n for n in values if variables[n].causality not in ("parameter", "input")
+                   and variables[n].initial != "exact")
+    if fixed:
+        raise SimulationError(name, ROUTE, f"{fixed} cannot be set: computed from other parameters or the equations "
+                              "(set the parameters they depend on)")
+    values[SOLVER_TOLERANCE] = options.tolerance
+    values[SOLVER_MAX_STEP] = options.max_step if options.max_step is not None else options.interval()
+    outputs = default_outputs(md) if outputs is None else outputs
+    missing = sorted(set(outputs) - set(variables))
+    if missing:
+        raise SimulationError(name, ROUTE, f"no variables named {missing} in {fmu.name}")
+    is_fmi3 = md.fmiVersion.startswith("3")
+    vrs = [variables[n].valueReference for n in outputs]
+    log = _Log()
+    unzipdir = tempfile.mkdtemp(prefix="omniwheels-cs-")
+    try:
+        extract(str(fmu), unzipdir)
+        slave = _slave(md, unzipdir, log)
+        try:
+            return _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, events)
+        finally:
+            try:
+                slave.terminate()
+            except Exception:  # noqa: BLE001 - a failed instance may refuse to terminate
+                pass
+            slave.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, events) -> Result:
+    t0, t1 = options.start_time, options.stop_time
+    interval = options.interval()
+    get = slave.getFloat64 if is_fmi3 else slave.getReal
+    set_ = slave.setFloat64 if is_fmi3 else slave.setReal
+    n_out = len(vrs)
+    buffer = (ctypes.c_uint32 * n_out)(*vrs)
+    data = (ctypes.c_double * n_out)()
+    c_get = slave.fmi3GetFloat64 if is_fmi3 else slave.fmi2GetReal
+    component = slave.component
+
+    def read() -> np.ndarray:
+        if n_out:
+            if is_fmi3:
+                c_get(component, buffer, n_out, data, n_out)
+            else:
+                c_get(component, buffer, n_out, data)
+        return np.frombuffer(data, dtype=np.float64, count=n_out).copy()
+
+    def failure(what: str, t: float) -> SimulationError:
+        detail = "; ".join(log.errors) or f"{what} failed at t = {t:.9g}"
+        return SimulationError(name, ROUTE, detail)
+
+    times: list[float] = []
+    rows: list[np.ndarray] = []
+    t = t0
+    try:
+        for key, value in values.items():
+            set_([variables[key].valueReference], [float(value)])
+        if is_fmi3:
+            slave.enterInitializationMode(tolerance=options.tolerance, startTime=t0, stopTime=t1)
+        else:
+            slave.setupExperiment(tolerance=options.tolerance, startTime=t0, stopTime=t1)
+            slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        times.append(t)
+        rows.append(read())
+        n_steps = int(np.ceil((t1 - t0) / interval - 1e-9)) if t1 > t0 else 0
+        for k in range(1, n_steps + 1):
+            t_next = min(t0 + k * interval, t1)
+            slave.doStep(t, t_next - t)
+            t = t_next
+            times.append(t)
+            rows.append(read())
+        stats = _statistics(slave, is_fmi3, variables)
+    except SimulationError:
+        raise
+    except Exception as error:  # noqa: BLE001 - fmpy raises a generic exception on an FMI error status
+        raise failure(str(error), t) from None
+    if events is not None:
+        events.times.extend(log.events)
+    table = np.asarray(rows, dtype=float).reshape(len(times), n_out)
+    return Result(np.asarray(times), {n: table[:, i] for i, n in enumerate(outputs)}, model=name, route=ROUTE,
+                  stats=stats)
+
+
+def _statistics(slave, is_fmi3, variables) -> dict[str, float]:
+    ints = [variables[n].valueReference for n in STATISTICS if n in variables]
+    counts = slave.getInt32(ints) if is_fmi3 else slave.getInteger(ints)
+    reals = [variables[n].valueReference for n in SOLVER_SECONDS]
+    seconds = (slave.getFloat64 if is_fmi3 else slave.getReal)(reals)
+    stats = {n.split(".", 1)[1]: float(c) for n, c in zip(STATISTICS, counts)}
+    stats.update({n.split(".", 1)[1]: float(s) for n, s in zip(SOLVER_SECONDS, seconds)})
+    return stats
+
+
+def simulate_model_cs(
+    model: str,
+    *,
+    stop_time: float | None = None,
+    start_time: float | None = None,
+    interval: float | None = None,
+    tolerance: float | None = None,
+    max_step: float | None = None,
+    params: Mapping[str, float] | None = None,
+    library_file: Path | None = None,
+    events: EventLog | None = None,
+    outputs: list[str] | None = None,
+    version: str = "3.0",
+) -> Result:
+    """Build (or reuse) the compiled FMUs of ``model`` and run one; defaults from its experiment annotation."""
+    from harness import native
+    from harness.fmu import build_compiled
+
+    try:
+        t0, t1, dt, rtol = native.experiment_of(model, library_file=library_file).resolve(
+            start_time, stop_time, interval, tolerance)
+    except ValueError as exc:
+        raise SimulationError(model, ROUTE, str(exc)) from None
+    info = build_compiled(model, library_file=library_file)
+    options = SolverOptions(t0, t1, dt, rtol, max_step)
+    return simulate_cs(info.fmu(version), options, start_values=params, model=model, events=events, outputs=outputs)

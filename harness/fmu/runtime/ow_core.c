@@ -1,0 +1,636 @@
+/* FMU runtime core: values, evaluation cache, event iteration, CVODE.
+ *
+ * Why our own runtime instead of CasADi's FMU sources: CasADi 3.8 writes
+ * FMI 3.0 Model Exchange only, evaluates every variable of the model for each
+ * right-hand side, and offers no solver.  Here the solver's callbacks evaluate
+ * only what they need (derivatives and event indicators together, the
+ * Jacobian in one call, parametric subexpressions once), and the same code
+ * serves FMI 2.0 and 3.0, Model Exchange and Co-Simulation.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "ow_core.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#define M OW_MODEL
+/* Event iteration: more passes than this means the discrete values chatter. */
+#define OW_MAX_EVENT_ITERATIONS 100
+#define OW_MAX_SOLVER_STEPS 100000
+
+static double now_seconds(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ------------------------------------------------------------------ logging */
+
+void ow_logf(ow_instance* inst, ow_status status, const char* category, const char* fmt, ...) {
+    char text[2048];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    if (inst->log) inst->log(inst, status, category, text);
+}
+
+ow_status ow_fail(ow_instance* inst, const char* fmt, ...) {
+    char text[2048];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    inst->mode = OW_FAILED;
+    if (inst->log) inst->log(inst, OW_ERROR, "logStatusError", text);
+    return OW_ERROR;
+}
+
+/* ---------------------------------------------------------- instantiation */
+
+static void work_size(int (*work)(ow_int*, ow_int*, ow_int*, ow_int*), ow_int* a, ow_int* r, ow_int* i, ow_int* w) {
+    ow_int sa = 0, sr = 0, si = 0, sw = 0;
+    work(&sa, &sr, &si, &sw);
+    if (sa > *a) *a = sa;
+    if (sr > *r) *r = sr;
+    if (si > *i) *i = si;
+    if (sw > *w) *w = sw;
+}
+
+static int jac_nnz(void) {
+    const ow_int* sp = ow_jac_sparsity_out(0);
+    return (int)sp[2 + sp[1]];
+}
+
+static double* zeros(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
+
+static void defaults(ow_instance* inst) {
+    memcpy(inst->v, M.start, sizeof(double) * (size_t)M.n_real);
+    memset(inst->set_by_user, 0, (size_t)M.n_real);
+    memset(inst->stats, 0, sizeof inst->stats);
+    inst->seconds_ode = inst->seconds_jac = 0.0;
+    inst->t = M.start_time;
+    inst->start_time = M.start_time;
+    inst->stop_time = M.stop_time;
+    inst->stop_time_defined = 0;
+    inst->tolerance = M.start[M.vr_tolerance];
+    inst->cache_valid = 0;
+    inst->out_valid = 0;
+    inst->mode = OW_INSTANTIATED;
+}
+
+ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, void* importer) {
+    ow_instance* inst = calloc(1, sizeof *inst);
+    if (!inst) return NULL;
+    inst->name = strdup(name ? name : "");
+    inst->co_simulation = co_simulation;
+    inst->log = log;
+    inst->importer = importer;
+    size_t nx = (size_t)M.n_states;
+    inst->v = zeros((size_t)M.n_real);
+    inst->set_by_user = calloc((size_t)M.n_real, 1);
+    inst->q = zeros((size_t)M.n_q);
+    inst->xdot = zeros(nx);
+    inst->z = zeros((size_t)M.n_event_indicators);
+    inst->d = zeros((size_t)M.n_discrete);
+    inst->d_new = zeros((size_t)M.n_discrete);
+    inst->x_new = zeros(nx);
+    inst->cache_x = zeros(nx);
+    inst->jac_nz = zeros((size_t)jac_nnz());
+    ow_int a = 0, r = 0, i = 0, w = 0;
+    work_size(ow_pre_work, &a, &r, &i, &w);
+    work_size(ow_ode_work, &a, &r, &i, &w);
+    work_size(ow_jac_work, &a, &r, &i, &w);
+    work_size(ow_out_work, &a, &r, &i, &w);
+    work_size(ow_update_work, &a, &r, &i, &w);
+    work_size(ow_start_work, &a, &r, &i, &w);
+    inst->arg = calloc((size_t)a + 1, sizeof(double*));
+    inst->res = calloc((size_t)r + 1, sizeof(double*));
+    inst->iw = calloc((size_t)i + 1, sizeof(ow_int));
+    inst->w = zeros((size_t)w);
+    if (!inst->name || !inst->v || !inst->set_by_user || !inst->q || !inst->xdot || !inst->z || !inst->d ||
+        !inst->d_new || !inst->x_new || !inst->cache_x || !inst->jac_nz || !inst->arg || !inst->res ||
+        !inst->iw || !inst->w) {
+        ow_free(inst);
+        return NULL;
+    }
+    defaults(inst);
+    return inst;
+}
+
+static void free_solver(ow_instance* inst) {
+    if (inst->cvode) CVodeFree(&inst->cvode);
+    if (inst->linsol) SUNLinSolFree((SUNLinearSolver)inst->linsol);
+    if (inst->matrix) SUNMatDestroy((SUNMatrix)inst->matrix);
+    if (inst->y) N_VDestroy((N_Vector)inst->y);
+    if (inst->abstol) N_VDestroy((N_Vector)inst->abstol);
+    if (inst->sunctx) {
+        SUNContext ctx = (SUNContext)inst->sunctx;
+        SUNContext_Free(&ctx);
+    }
+    inst->cvode = inst->linsol = inst->matrix = inst->y = inst->abstol = inst->sunctx = NULL;
+}
+
+void ow_free(ow_instance* inst) {
+    if (!inst) return;
+    free_solver(inst);
+    free((void*)inst->name);
+    free(inst->v);
+    free(inst->set_by_user);
+    free(inst->q);
+    free(inst->xdot);
+    free(inst->z);
+    free(inst->d);
+    free(inst->d_new);
+    free(inst->x_new);
+    free(inst->cache_x);
+    free(inst->jac_nz);
+    free(inst->arg);
+    free(inst->res);
+    free(inst->iw);
+    free(inst->w);
+    free(inst);
+}
+
+ow_status ow_reset(ow_instance* inst) {
+    free_solver(inst);
+    defaults(inst);
+    return OW_OK;
+}
+
+/* -------------------------------------------------------------- evaluation */
+
+static double* states(ow_instance* inst) { return inst->v + M.state_offset; }
+
+static int finite_all(const double* a, int n) {
+    for (int i = 0; i < n; i++)
+        if (!isfinite(a[i])) return 0;
+    return 1;
+}
+
+/* q from the parameters; before the run starts, also the start values that
+ * depend on them (unless the importer set the state itself). */
+static void evaluate_parameters(ow_instance* inst) {
+    inst->arg[0] = inst->v + 1;
+    inst->res[0] = inst->q;
+    ow_pre(inst->arg, inst->res, inst->iw, inst->w, 0);
+    if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) {
+        inst->arg[0] = inst->v + 1;
+        inst->res[0] = inst->x_new;
+        ow_start(inst->arg, inst->res, inst->iw, inst->w, 0);
+        for (int i = 0; i < M.n_states; i++)
+            if (!inst->set_by_user[M.state_offset + i]) states(inst)[i] = inst->x_new[i];
+    }
+    inst->cache_valid = 0;
+    inst->out_valid = 0;
+}
+
+/* Derivatives and event indicators at (t, x), shared by the solver's
+ * right-hand side and root function when they ask for the same point. */
+static int evaluate_ode(ow_instance* inst, double t, const double* x) {
+    int nx = M.n_states;
+    if (inst->cache_valid && t == inst->cache_t && (nx == 0 || memcmp(x, inst->cache_x, sizeof(double) * nx) == 0))
+        return 0;
+    double t0 = now_seconds();
+    inst->arg[0] = &t;
+    inst->arg[1] = x;
+    inst->arg[2] = inst->q;
+    inst->res[0] = inst->xdot;
+    inst->res[1] = inst->z;
+    int flag = ow_ode(inst->arg, inst->res, inst->iw, inst->w, 0);
+    inst->seconds_ode += now_seconds() - t0;
+    inst->stats[OW_STAT_RHS]++;
+    if (nx) memcpy(inst->cache_x, x, sizeof(double) * nx);
+    inst->cache_t = t;
+    inst->cache_valid = 1;
+    return flag;
+}
+
+static void evaluate_outputs(ow_instance* inst) {
+    if (inst->out_valid) return;
+    inst->arg[0] = &inst->t;
+    inst->arg[1] = states(inst);
+    inst->arg[2] = inst->q;
+    inst->res[0] = inst->v + M.out_offset;
+    ow_out(inst->arg, inst->res, inst->iw, inst->w, 0);
+    inst->v[M.vr_seconds] = inst->seconds_ode;
+    inst->v[M.vr_seconds + 1] = inst->seconds_jac;
+    inst->out_valid = 1;
+}
+
+/* An assertion message with its {k} placeholders filled in ({{ and }} are literal braces). */
+static void format_assertion(ow_instance* inst, const ow_assertion* a, char* out, size_t size) {
+    size_t n = 0;
+    for (const char* s = a->message; *s && n + 32 < size; s++) {
+        if ((s[0] == '{' && s[1] == '{') || (s[0] == '}' && s[1] == '}')) {
+            out[n++] = *s++;
+        } else if (s[0] == '{') {
+            int k = atoi(s + 1);
+            const char* close = strchr(s, '}');
+            if (close && k >= 0 && k < a->n_arguments) {
+                n += (size_t)snprintf(out + n, size - n, "%g", inst->v[a->first_argument_vr + k]);
+                s = close;
+            } else {
+                out[n++] = *s;
+            }
+        } else {
+            out[n++] = *s;
+        }
+    }
+    out[n] = 0;
+}
+
+/* The model's assert() statements, its Newton residuals and the states'
+ * finiteness at the current point: an error names the time and the cause. */
+static ow_status check_point(ow_instance* inst) {
+    evaluate_outputs(inst);
+    char text[1800];
+    size_t n = 0;
+    int failed = 0;
+    for (int k = 0; k < M.n_assertions; k++) {
+        const ow_assertion* a = &M.assertions[k];
+        if (inst->v[a->flag_vr] > 0.5) {
+            char one[1024];
+            format_assertion(inst, a, one, sizeof one);
+            n += (size_t)snprintf(text + n, sizeof text - n, "%s%s", failed ? "; " : "", one);
+            if (n >= sizeof text) n = sizeof text - 1;
+            failed = 1;
+        }
+    }
+    if (failed) return ow_fail(inst, "%s: assertion failed at t = %.9g: %s", M.model_name, inst->t, text);
+    for (int k = 0; k < M.n_residuals; k++) {
+        double r = fabs(inst->v[M.residuals[k].vr]);
+        if (!(r <= M.newton_residual_limit))
+            return ow_fail(inst, "%s: the Newton iteration for %s did not converge at t = %.9g (residual %.3g)",
+                           M.model_name, M.residuals[k].unknowns, inst->t, r);
+    }
+    for (int i = 0; i < M.n_states; i++)
+        if (!isfinite(states(inst)[i]))
+            return ow_fail(inst, "%s: the state %s is not finite (%g) at t = %.9g", M.model_name, M.state_names[i],
+                           states(inst)[i], inst->t);
+    return OW_OK;
+}
+
+/* --------------------------------------------------------------- set / get */
+
+ow_status ow_get_real(ow_instance* inst, const unsigned int vr[], size_t n, double values[]) {
+    int need_outputs = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] >= (unsigned)M.n_real) return ow_fail(inst, "%s: no Float64 variable with value reference %u",
+                                                         M.model_name, vr[i]);
+        if ((int)vr[i] >= M.out_offset || (int)vr[i] == M.vr_seconds || (int)vr[i] == M.vr_seconds + 1)
+            need_outputs = 1;
+    }
+    if (need_outputs) {
+        if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) evaluate_parameters(inst);
+        evaluate_outputs(inst);
+    }
+    for (size_t i = 0; i < n; i++) values[i] = vr[i] == 0 ? inst->t : inst->v[vr[i]];
+    return OW_OK;
+}
+
+ow_status ow_set_real(ow_instance* inst, const unsigned int vr[], size_t n, const double values[]) {
+    for (size_t i = 0; i < n; i++) {
+        int k = (int)vr[i];
+        int is_parameter = k >= 1 && k < M.state_offset;
+        int is_state = k >= M.state_offset && k < M.state_offset + M.n_states;
+        if (!is_parameter && !is_state)
+            return ow_fail(inst, "%s: the variable with value reference %d cannot be set (it is computed)",
+                           M.model_name, k);
+        if (is_parameter && inst->mode != OW_INSTANTIATED && inst->mode != OW_INITIALIZATION)
+            return ow_fail(inst, "%s: parameters are fixed after initialisation (value reference %d)",
+                           M.model_name, k);
+        inst->v[k] = values[i];
+        if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) inst->set_by_user[k] = 1;
+    }
+    inst->cache_valid = 0;
+    inst->out_valid = 0;
+    return OW_OK;
+}
+
+ow_status ow_get_integer(ow_instance* inst, const unsigned int vr[], size_t n, int values[]) {
+    for (size_t i = 0; i < n; i++) {
+        int k = (int)vr[i] - M.n_real;
+        if (k < 0 || k >= OW_N_STATS)
+            return ow_fail(inst, "%s: no Integer variable with value reference %u", M.model_name, vr[i]);
+        long long s = inst->stats[k];
+        if (inst->cvode && (k == OW_STAT_STEPS || k == OW_STAT_NEWTON_FAILURES || k == OW_STAT_ERROR_TEST_FAILURES)) {
+            long live = 0;
+            if (k == OW_STAT_STEPS) CVodeGetNumSteps(inst->cvode, &live);
+            if (k == OW_STAT_NEWTON_FAILURES) CVodeGetNumNonlinSolvConvFails(inst->cvode, &live);
+            if (k == OW_STAT_ERROR_TEST_FAILURES) CVodeGetNumErrTestFails(inst->cvode, &live);
+            s += live;
+        }
+        values[i] = s > 2147483647LL ? 2147483647 : (int)s;
+    }
+    return OW_OK;
+}
+
+/* ------------------------------------------------------------ initialisation */
+
+ow_status ow_setup(ow_instance* inst, int tolerance_defined, double tolerance, double start_time,
+                   int stop_time_defined, double stop_time) {
+    if (!isfinite(start_time)) return ow_fail(inst, "%s: the start time %g is not finite", M.model_name, start_time);
+    if (stop_time_defined && !(stop_time >= start_time))
+        return ow_fail(inst, "%s: the stop time %g is before the start time %g", M.model_name, stop_time, start_time);
+    if (tolerance_defined && !inst->set_by_user[M.vr_tolerance]) {
+        if (!(tolerance > 0) || !isfinite(tolerance))
+            return ow_fail(inst, "%s: the relative tolerance %g is not positive", M.model_name, tolerance);
+        inst->v[M.vr_tolerance] = tolerance;
+    }
+    inst->start_time = inst->t = start_time;
+    inst->stop_time_defined = stop_time_defined;
+    inst->stop_time = stop_time;
+    return OW_OK;
+}
+
+ow_status ow_enter_initialization(ow_instance* inst) {
+    inst->mode = OW_INITIALIZATION;
+    return OW_OK;
+}
+
+static ow_status start_solver(ow_instance* inst);
+
+ow_status ow_exit_initialization(ow_instance* inst) {
+    double tol = inst->v[M.vr_tolerance], hmax = inst->v[M.vr_max_step];
+    if (!(tol > 0) || !isfinite(tol))
+        return ow_fail(inst, "%s: solver.tolerance = %g is invalid: the relative tolerance must be > 0",
+                       M.model_name, tol);
+    if (!(hmax > 0))
+        return ow_fail(inst, "%s: solver.maxStep = %g is invalid: the maximum step must be > 0", M.model_name, hmax);
+    inst->tolerance = tol;
+    evaluate_parameters(inst);
+    /* No when-clause fires at initialisation: the discrete values start as
+     * the conditions hold at the start point (d_pre = 1 blocks every edge). */
+    for (int k = 0; k < M.n_discrete; k++) inst->d[k] = 1.0;
+    inst->arg[0] = &inst->t;
+    inst->arg[1] = states(inst);
+    inst->arg[2] = inst->q;
+    inst->arg[3] = inst->d;
+    inst->res[0] = inst->x_new;
+    inst->res[1] = inst->d_new;
+    ow_update(inst->arg, inst->res, inst->iw, inst->w, 0);
+    if (M.n_discrete) memcpy(inst->d, inst->d_new, sizeof(double) * M.n_discrete);
+    inst->mode = inst->co_simulation ? OW_STEP : OW_EVENT;
+    inst->out_valid = 0;
+    ow_status s = check_point(inst);
+    if (s != OW_OK) return s;
+    if (inst->co_simulation) return start_solver(inst);
+    return OW_OK;
+}
+
+/* ------------------------------------------------------------ event update */
+
+ow_status ow_update_discrete(ow_instance* inst, int* again, int* states_changed) {
+    inst->arg[0] = &inst->t;
+    inst->arg[1] = states(inst);
+    inst->arg[2] = inst->q;
+    inst->arg[3] = inst->d;
+    inst->res[0] = inst->x_new;
+    inst->res[1] = inst->d_new;
+    ow_update(inst->arg, inst->res, inst->iw, inst->w, 0);
+    *states_changed = M.n_states && memcmp(inst->x_new, states(inst), sizeof(double) * M.n_states) != 0;
+    if (*states_changed) memcpy(states(inst), inst->x_new, sizeof(double) * M.n_states);
+    *again = M.n_discrete && memcmp(inst->d_new, inst->d, sizeof(double) * M.n_discrete) != 0;
+    if (*again) memcpy(inst->d, inst->d_new, sizeof(double) * M.n_discrete);
+    inst->cache_valid = 0;
+    inst->out_valid = 0;
+    return OW_OK;
+}
+
+/* The whole event iteration at the current time; returns whether states jumped. */
+static ow_status event_iteration(ow_instance* inst, int* states_changed) {
+    *states_changed = 0;
+    for (int pass = 0; pass < OW_MAX_EVENT_ITERATIONS; pass++) {
+        int again = 0, changed = 0;
+        ow_update_discrete(inst, &again, &changed);
+        *states_changed |= changed;
+        if (!again) return OW_OK;
+    }
+    return ow_fail(inst, "%s: the event iteration at t = %.9g did not settle after %d passes", M.model_name, inst->t,
+                   OW_MAX_EVENT_ITERATIONS);
+}
+
+/* ---------------------------------------------------------- Model Exchange */
+
+ow_status ow_set_time(ow_instance* inst, double t) {
+    inst->t = t;
+    inst->out_valid = 0;
+    return OW_OK;
+}
+
+ow_status ow_set_states(ow_instance* inst, const double x[], size_t n) {
+    if (n != (size_t)M.n_states) return ow_fail(inst, "%s: %zu states set, the model has %d", M.model_name, n, M.n_states);
+    if (n) memcpy(states(inst), x, sizeof(double) * n);
+    inst->out_valid = 0;
+    return OW_OK;
+}
+
+ow_status ow_get_states(ow_instance* inst, double x[], size_t n) {
+    if (n != (size_t)M.n_states) return ow_fail(inst, "%s: %zu states asked for, the model has %d", M.model_name, n, M.n_states);
+    if (n) memcpy(x, states(inst), sizeof(double) * n);
+    return OW_OK;
+}
+
+ow_status ow_get_derivatives(ow_instance* inst, double dx[], size_t n) {
+    if (n != (size_t)M.n_states) return ow_fail(inst, "%s: %zu derivatives asked for, the model has %d", M.model_name, n, M.n_states);
+    evaluate_ode(inst, inst->t, states(inst));
+    if (n) memcpy(dx, inst->xdot, sizeof(double) * n);
+    return OW_OK;
+}
+
+ow_status ow_get_event_indicators(ow_instance* inst, double z[], size_t n) {
+    if (n != (size_t)M.n_event_indicators)
+        return ow_fail(inst, "%s: %zu event indicators asked for, the model has %d", M.model_name, n, M.n_event_indicators);
+    evaluate_ode(inst, inst->t, states(inst));
+    if (n) memcpy(z, inst->z, sizeof(double) * n);
+    return OW_OK;
+}
+
+ow_status ow_get_nominals(ow_instance* inst, double nominals[], size_t n) {
+    (void)inst;
+    for (size_t i = 0; i < n; i++) nominals[i] = 1.0;
+    return OW_OK;
+}
+
+ow_status ow_completed_step(ow_instance* inst, int* enter_event_mode, int* terminate) {
+    *enter_event_mode = 0;
+    *terminate = 0;
+    inst->stats[OW_STAT_STEPS]++;
+    return check_point(inst);
+}
+
+/* ------------------------------------------------------------- CVODE (CS) */
+
+static int rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
+    ow_instance* inst = data;
+    int nx = M.n_states;
+    double* out = NV_DATA_S(ydot);
+    if (nx == 0) { out[0] = 0.0; return 0; }  /* the dummy state of a model without states */
+    if (evaluate_ode(inst, t, NV_DATA_S(y)) != 0) return -1;
+    memcpy(out, inst->xdot, sizeof(double) * nx);
+    /* Not finite: let CVODE retry with a smaller step before it gives up. */
+    return finite_all(out, nx) ? 0 : 1;
+}
+
+static int roots(realtype t, N_Vector y, realtype* g, void* data) {
+    ow_instance* inst = data;
+    inst->stats[OW_STAT_ROOT_EVALS]++;
+    if (M.n_states == 0) {
+        if (evaluate_ode(inst, t, NULL) != 0) return -1;
+    } else if (evaluate_ode(inst, t, NV_DATA_S(y)) != 0) {
+        return -1;
+    }
+    memcpy(g, inst->z, sizeof(double) * M.n_event_indicators);
+    return 0;
+}
+
+static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data, N_Vector t1, N_Vector t2,
+                    N_Vector t3) {
+    (void)fy; (void)t1; (void)t2; (void)t3;
+    ow_instance* inst = data;
+    double t0 = now_seconds();
+    inst->arg[0] = &t;
+    inst->arg[1] = NV_DATA_S(y);
+    inst->arg[2] = inst->q;
+    inst->res[0] = inst->jac_nz;
+    int flag = ow_jac(inst->arg, inst->res, inst->iw, inst->w, 0);
+    inst->seconds_jac += now_seconds() - t0;
+    inst->stats[OW_STAT_JACOBIANS]++;
+    if (flag) return -1;
+    /* CasADi's compressed columns into CVODE's dense matrix. */
+    const ow_int* sp = ow_jac_sparsity_out(0);
+    ow_int ncol = sp[1];
+    const ow_int* colind = sp + 2;
+    const ow_int* row = sp + 3 + ncol;
+    SUNMatZero(J);
+    for (ow_int c = 0; c < ncol; c++) {
+        double* column = SM_COLUMN_D(J, c);
+        for (ow_int k = colind[c]; k < colind[c + 1]; k++) column[row[k]] = inst->jac_nz[k];
+    }
+    return finite_all(inst->jac_nz, (int)colind[ncol]) ? 0 : 1;
+}
+
+static void solver_error(int code, const char* module, const char* function, char* msg, void* data) {
+    ow_instance* inst = data;
+    snprintf(inst->solver_message, sizeof inst->solver_message, "%s (%s, flag %d in %s)", msg, module, code, function);
+}
+
+/* CVodeReInit clears CVODE's own counters: keep them before each restart. */
+static void bank_counters(ow_instance* inst) {
+    long n = 0;
+    CVodeGetNumSteps(inst->cvode, &n);
+    inst->stats[OW_STAT_STEPS] += n;
+    n = 0;
+    CVodeGetNumNonlinSolvConvFails(inst->cvode, &n);
+    inst->stats[OW_STAT_NEWTON_FAILURES] += n;
+    n = 0;
+    CVodeGetNumErrTestFails(inst->cvode, &n);
+    inst->stats[OW_STAT_ERROR_TEST_FAILURES] += n;
+}
+
+static ow_status solver_flag(ow_instance* inst, int flag, const char* call) {
+    if (flag >= 0) return OW_OK;
+    return ow_fail(inst, "%s: CVODE failed in %s at t = %.9g: %s", M.model_name, call, inst->t,
+                   inst->solver_message[0] ? inst->solver_message : "(no message)");
+}
+
+static double* solution(ow_instance* inst) {
+    N_Vector y = inst->y;
+    return NV_DATA_S(y);
+}
+
+static void load_y(ow_instance* inst) {
+    double* y = solution(inst);
+    if (M.n_states) memcpy(y, states(inst), sizeof(double) * M.n_states);
+    else y[0] = 0.0;
+}
+
+static ow_status start_solver(ow_instance* inst) {
+    int nx = M.n_states ? M.n_states : 1;
+    SUNContext ctx = NULL;
+    if (SUNContext_Create(NULL, &ctx) != 0) return ow_fail(inst, "%s: SUNContext_Create failed", M.model_name);
+    inst->sunctx = ctx;
+    inst->y = N_VNew_Serial(nx, ctx);
+    inst->abstol = N_VNew_Serial(nx, ctx);
+    inst->cvode = CVodeCreate(CV_BDF, ctx);
+    if (!inst->y || !inst->abstol || !inst->cvode) return ow_fail(inst, "%s: out of memory for CVODE", M.model_name);
+    load_y(inst);
+    /* Absolute tolerance = relative tolerance x nominal (1), as fmpy's CVode loop has it. */
+    N_VConst(inst->tolerance, (N_Vector)inst->abstol);
+    inst->solver_message[0] = 0;
+    int flag = CVodeSetErrHandlerFn(inst->cvode, solver_error, inst);
+    if (flag >= 0) flag = CVodeInit(inst->cvode, rhs, inst->t, (N_Vector)inst->y);
+    if (flag >= 0) flag = CVodeSetUserData(inst->cvode, inst);
+    if (flag >= 0) flag = CVodeSVtolerances(inst->cvode, inst->tolerance, (N_Vector)inst->abstol);
+    if (flag >= 0 && M.n_event_indicators) flag = CVodeRootInit(inst->cvode, M.n_event_indicators, roots);
+    if (flag >= 0) {
+        inst->matrix = SUNDenseMatrix(nx, nx, ctx);
+        inst->linsol = SUNLinSol_Dense((N_Vector)inst->y, (SUNMatrix)inst->matrix, ctx);
+        flag = (inst->matrix && inst->linsol) ? CVodeSetLinearSolver(inst->cvode, inst->linsol, inst->matrix) : -1;
+    }
+    if (flag >= 0 && M.n_states) flag = CVodeSetJacFn(inst->cvode, jacobian);
+    if (flag >= 0 && isfinite(inst->v[M.vr_max_step])) flag = CVodeSetMaxStep(inst->cvode, inst->v[M.vr_max_step]);
+    if (flag >= 0) flag = CVodeSetMaxNumSteps(inst->cvode, OW_MAX_SOLVER_STEPS);
+    if (flag >= 0) flag = CVodeSetNoInactiveRootWarn(inst->cvode);
+    return solver_flag(inst, flag, "its set-up");
+}
+
+static ow_status restart_solver(ow_instance* inst) {
+    bank_counters(inst);
+    inst->stats[OW_STAT_RESTARTS]++;
+    load_y(inst);
+    return solver_flag(inst, CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y), "CVodeReInit");
+}
+
+ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
+    if (inst->mode != OW_STEP) return ow_fail(inst, "%s: doStep called outside step mode", M.model_name);
+    double scale = fmax(1.0, fabs(inst->t));
+    if (fabs(t_current - inst->t) > 1e-9 * scale)
+        return ow_fail(inst, "%s: doStep from t = %.17g, but the FMU is at t = %.17g", M.model_name, t_current, inst->t);
+    if (!(h >= 0)) return ow_fail(inst, "%s: the communication step %g is negative", M.model_name, h);
+    double t_end = t_current + h;
+    if (h == 0) return OW_OK;
+    if (CVodeSetStopTime(inst->cvode, t_end) < 0) return solver_flag(inst, -1, "CVodeSetStopTime");
+    while (inst->t < t_end - 1e-13 * fmax(1.0, fabs(t_end))) {
+        realtype t_reached = inst->t;
+        inst->solver_message[0] = 0;
+        int flag = CVode(inst->cvode, t_end, (N_Vector)inst->y, &t_reached, CV_NORMAL);
+        if (flag < 0) {
+            inst->t = t_reached;
+            return solver_flag(inst, flag, "CVode");
+        }
+        inst->t = t_reached;
+        if (M.n_states) memcpy(states(inst), solution(inst), sizeof(double) * M.n_states);
+        inst->cache_valid = 0;
+        inst->out_valid = 0;
+        if (flag == CV_ROOT_RETURN) {
+            inst->stats[OW_STAT_EVENTS]++;
+            if (inst->log_events) ow_logf(inst, OW_OK, "logEvents", "state event at t = %.17g", inst->t);
+            ow_status s = check_point(inst);  /* left limit */
+            if (s != OW_OK) return s;
+            int jumped = 0;
+            s = event_iteration(inst, &jumped);
+            if (s != OW_OK) return s;
+            s = check_point(inst);
+            if (s != OW_OK) return s;
+            s = restart_solver(inst);
+            if (s != OW_OK) return s;
+            if (CVodeSetStopTime(inst->cvode, t_end) < 0) return solver_flag(inst, -1, "CVodeSetStopTime");
+        } else {
+            break;  /* reached the stop time */
+        }
+    }
+    inst->t = t_end;
+    inst->out_valid = 0;
+    return check_point(inst);
+}

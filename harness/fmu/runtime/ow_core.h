@@ -1,0 +1,98 @@
+/* The FMI-version-independent part of the FMU runtime: one instance of a
+ * model, its values, the event iteration and the CVODE solver that the
+ * Co-Simulation interface steps with.  ow_fmi2.c and ow_fmi3.c map the two
+ * APIs onto these functions. */
+#ifndef OW_CORE_H
+#define OW_CORE_H
+
+#include <stddef.h>
+
+#include "ow_model.h"
+
+typedef enum { OW_OK = 0, OW_WARNING = 1, OW_DISCARD = 2, OW_ERROR = 3, OW_FATAL = 4 } ow_status;
+
+typedef enum {
+    OW_INSTANTIATED, OW_INITIALIZATION, OW_EVENT, OW_CONTINUOUS, OW_STEP, OW_TERMINATED, OW_FAILED
+} ow_mode;
+
+struct ow_instance;
+/* Forwards one message to the importer's logger (the API layer knows its signature). */
+typedef void (*ow_log_fn)(struct ow_instance* inst, ow_status status, const char* category, const char* message);
+
+typedef struct ow_instance {
+    const char* name;
+    int co_simulation;
+    ow_mode mode;
+    ow_log_fn log;
+    void* importer;            /* the API layer's callbacks and environment */
+    int log_events;            /* the logEvents category is on */
+    int log_all;
+
+    double t;
+    double* v;                 /* every Float64 value, index = value reference */
+    unsigned char* set_by_user;/* per Float64: the importer set it (a state start overrides ow_start) */
+    double* q;                 /* parametric subexpressions, valid from initialisation on */
+    double* xdot;
+    double* z;
+    double* d;                 /* discrete values of the event iteration (pre values between events) */
+    double* d_new;
+    double* x_new;
+    double* jac_nz;
+    double* cache_x;
+    double cache_t;
+    int cache_valid;           /* xdot and z belong to (cache_t, cache_x) */
+    int out_valid;             /* v[out_offset...] belong to the current t and states */
+    long long stats[OW_N_STATS];
+    double seconds_ode, seconds_jac;
+
+    double start_time, stop_time;
+    int stop_time_defined;
+    double tolerance;          /* relative tolerance of CVODE (absolute: the same, states nominal 1) */
+
+    /* CasADi work vectors, sized for the largest of the six functions. */
+    const double** arg;
+    double** res;
+    ow_int* iw;
+    double* w;
+
+    /* CVODE (allocated in the Co-Simulation interface only). */
+    void* sunctx;
+    void* cvode;
+    void* y;
+    void* abstol;
+    void* matrix;
+    void* linsol;
+    char solver_message[512];
+} ow_instance;
+
+ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, void* importer);
+void ow_free(ow_instance* inst);
+ow_status ow_reset(ow_instance* inst);
+
+void ow_logf(ow_instance* inst, ow_status status, const char* category, const char* fmt, ...);
+ow_status ow_fail(ow_instance* inst, const char* fmt, ...);  /* logs an error and marks the instance failed */
+
+ow_status ow_setup(ow_instance* inst, int tolerance_defined, double tolerance, double start_time,
+                   int stop_time_defined, double stop_time);
+ow_status ow_enter_initialization(ow_instance* inst);
+ow_status ow_exit_initialization(ow_instance* inst);
+
+ow_status ow_get_real(ow_instance* inst, const unsigned int vr[], size_t n, double values[]);
+ow_status ow_set_real(ow_instance* inst, const unsigned int vr[], size_t n, const double values[]);
+ow_status ow_get_integer(ow_instance* inst, const unsigned int vr[], size_t n, int values[]);
+
+/* Model Exchange */
+ow_status ow_set_time(ow_instance* inst, double t);
+ow_status ow_set_states(ow_instance* inst, const double x[], size_t n);
+ow_status ow_get_states(ow_instance* inst, double x[], size_t n);
+ow_status ow_get_derivatives(ow_instance* inst, double dx[], size_t n);
+ow_status ow_get_event_indicators(ow_instance* inst, double z[], size_t n);
+ow_status ow_get_nominals(ow_instance* inst, double nominals[], size_t n);
+ow_status ow_completed_step(ow_instance* inst, int* enter_event_mode, int* terminate);
+/* One pass of the event iteration: *again when the discrete values changed. */
+ow_status ow_update_discrete(ow_instance* inst, int* again, int* states_changed);
+
+/* Co-Simulation: integrate from the current time by h with CVODE, events included. */
+ow_status ow_do_step(ow_instance* inst, double t_current, double h);
+
+#endif

@@ -1,0 +1,75 @@
+/* The contract between a model's generated C file and the FMU runtime.
+ *
+ * The generated file (harness/fmu/codegen.py, CasADi's code generator) defines
+ * the six functions below and one ow_model_info table; the runtime knows
+ * nothing else of the model.  Value references index one array of Float64
+ * values laid out as
+ *   [time | parameters | solver settings | states | outputs of ow_out]
+ * and the Integer statistics follow after the last Float64.
+ */
+#ifndef OW_MODEL_H
+#define OW_MODEL_H
+
+typedef long long int ow_int;
+
+/* CasADi's calling convention: arguments and results as arrays of pointers,
+ * integer and real work vectors whose sizes *_work reports. */
+#define OW_DECLARE(fn) \
+    int fn(const double** arg, double** res, ow_int* iw, double* w, int mem); \
+    int fn##_work(ow_int* sz_arg, ow_int* sz_res, ow_int* sz_iw, ow_int* sz_w); \
+    const ow_int* fn##_sparsity_out(ow_int i);
+
+OW_DECLARE(ow_pre)    /* (p) -> q: purely parametric subexpressions */
+OW_DECLARE(ow_ode)    /* (t, x, q) -> (xdot, z) */
+OW_DECLARE(ow_jac)    /* (t, x, q) -> dxdot/dx, sparse (CasADi's compressed column format) */
+OW_DECLARE(ow_out)    /* (t, x, q) -> y */
+OW_DECLARE(ow_update) /* (t, x, q, d_pre) -> (x_new, d) */
+OW_DECLARE(ow_start)  /* (p) -> x0 */
+
+typedef struct {
+    const char* message;  /* text with {k} where argument k goes */
+    int flag_vr;          /* > 0.5 when the assertion is violated */
+    int first_argument_vr;
+    int n_arguments;
+} ow_assertion;
+
+typedef struct {
+    const char* unknowns; /* the variables the Newton block solves for */
+    int vr;
+} ow_residual;
+
+typedef struct {
+    const char* model_name;
+    const char* token;            /* instantiation token / GUID */
+    int n_real;                   /* Float64 variables, vr 0 .. n_real-1 */
+    int n_params;                 /* tunable parameters at vr 1 .. n_params */
+    int vr_tolerance;             /* solver settings, settable like parameters */
+    int vr_max_step;
+    int vr_seconds;               /* two Float64 outputs: seconds spent in ow_ode and in ow_jac */
+    int state_offset;             /* vr of the first state */
+    int n_states;
+    int out_offset;               /* vr of y[0], y from ow_out */
+    int n_out;
+    int derivative_offset;        /* vr of der(x[0]) (the first outputs of ow_out) */
+    int n_event_indicators;
+    int n_discrete;
+    int n_q;
+    const double* start;          /* start value of every Float64 variable (0 where none) */
+    const char* const* state_names;
+    int n_assertions;
+    const ow_assertion* assertions;
+    int n_residuals;
+    const ow_residual* residuals;
+    double newton_residual_limit;
+    double start_time, stop_time;  /* the default experiment */
+} ow_model_info;
+
+extern const ow_model_info OW_MODEL;
+
+/* Integer statistics of the solver, vr n_real + k. */
+enum {
+    OW_STAT_STEPS, OW_STAT_RHS, OW_STAT_JACOBIANS, OW_STAT_ROOT_EVALS, OW_STAT_EVENTS,
+    OW_STAT_NEWTON_FAILURES, OW_STAT_ERROR_TEST_FAILURES, OW_STAT_RESTARTS, OW_N_STATS
+};
+
+#endif
