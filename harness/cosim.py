@@ -15,6 +15,7 @@ from __future__ import annotations
 import ctypes
 import shutil
 import tempfile
+import time
 from pathlib import Path
 from typing import Mapping
 
@@ -157,6 +158,7 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, ev
     times: list[float] = []
     rows: list[np.ndarray] = []
     t = t0
+    started = time.perf_counter()
     try:
         for key, value in values.items():
             set_([variables[key].valueReference], [float(value)])
@@ -175,7 +177,9 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, ev
             t = t_next
             times.append(t)
             rows.append(read())
+        integration = time.perf_counter() - started
         stats = _statistics(slave, is_fmi3, variables)
+        stats["integration_seconds"] = integration
     except SimulationError:
         raise
     except Exception as error:  # noqa: BLE001 - fmpy raises a generic exception on an FMI error status

@@ -208,6 +208,39 @@ def _with_state_starts(side: dict, start_values: dict[str, float]) -> dict[str, 
     return merged
 
 
+class _Counters:
+    """Solver statistics of the Python loop: model calls counted here, CVODE's own counters banked
+    before each restart (CVodeReInit clears them)."""
+
+    _CVODE = {"steps": "CVodeGetNumSteps", "newtonFailures": "CVodeGetNumNonlinSolvConvFails",
+              "errorTestFailures": "CVodeGetNumErrTestFails", "jacobianEvaluations": "CVodeGetNumJacEvals",
+              "rhsEvaluationsForJacobian": "CVodeGetNumLinRhsEvals"}
+
+    def __init__(self) -> None:
+        self.values: dict[str, float] = {}
+
+    def wrap(self, key: str, fn):
+        self.values[key] = 0.0
+
+        def counted(*args):
+            self.values[key] += 1
+            return fn(*args)
+
+        return counted
+
+    def bank(self, solver) -> None:
+        from fmpy.sundials.libraries import sundials_cvode
+
+        for key, fname in self._CVODE.items():
+            value = ctypes.c_long(0)
+            try:
+                getattr(sundials_cvode, fname)(ctypes.c_void_p(solver.cvode_mem), ctypes.byref(value))
+            except AttributeError:
+                continue
+            self.values[key] = self.values.get(key, 0.0) + value.value
+        self.values["restarts"] = self.values.get("restarts", -1.0) + 1
+
+
 def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
          monitors, residuals) -> Result:
     name = model or md.modelName
@@ -234,13 +267,15 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         def apply(self, *args, **kwargs):  # the harness drives no FMU inputs
             return None
 
+    counters = _Counters()
     solver = CVodeSolver(
         nx=nx,
         nz=nz,
         get_x=instance.getContinuousStates,
         set_x=instance.setContinuousStates,
-        get_dx=instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives,
-        get_z=instance.getEventIndicators,
+        get_dx=counters.wrap("rhsEvaluations",
+                             instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives),
+        get_z=counters.wrap("rootEvaluations", instance.getEventIndicators),
         get_nominals=instance.getNominalsOfContinuousStates,
         set_time=instance.setTime,
         input=_NoInput(),
@@ -307,13 +342,16 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
             n_grid += 1
         if state_event or time_event or step_event:
             sample(t)  # left limit
-            if events is not None and (state_event or time_event):
-                events.times.append(t)
+            if state_event or time_event:
+                counters.values["events"] = counters.values.get("events", 0.0) + 1
+                if events is not None:
+                    events.times.append(t)
             instance.enterEventMode()
             terminate, next_time_event = _event_iteration(instance, is_fmi3)
             if terminate:
                 raise SimulationError(name, "fmu", f"the model asked to terminate at t = {t:.9g}")
             instance.enterContinuousTimeMode()
+            counters.bank(solver)
             solver.reset(t)
             sample(t)  # right limit
         elif on_grid or isclose(t, t1):
@@ -322,12 +360,14 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     if float(worst_residual[0]) > NEWTON_RESIDUAL_LIMIT:
         raise SimulationError(name, "fmu", f"the Newton iteration for {worst_residual[1]} did not converge "
                               f"(residual {float(worst_residual[0]):.3g})")
+    counters.bank(solver)
     data = np.asarray(rows, dtype=float)
     return Result(
         time=np.asarray(times, dtype=float),
         signals={n: data[:, i] for i, n in enumerate(outputs)},
         model=name,
         route="fmu",
+        stats=dict(counters.values),
     )
 
 

@@ -17,6 +17,9 @@ constant tables:
     every other variable (derivatives, algebraics, aliases, calculated
     parameters, assertion flags and arguments, Newton residuals), only when
     an importer reads values;
+``ow_check(t, x, q) -> m``
+    only the assertion flags and arguments and the Newton residuals (a
+    contiguous part of ``y``), checked at every communication point;
 ``ow_update(t, x, q, d_pre) -> (x_new, d)``
     the event update: ``d`` are the discrete values (today: the truth values
     of the ``when`` conditions), ``x_new`` the states after the ``reinit``
@@ -39,7 +42,7 @@ import casadi as ca
 
 from harness.fmu.causalize import ExplicitModel
 
-FUNCTIONS = ("ow_pre", "ow_ode", "ow_jac", "ow_out", "ow_update", "ow_start")
+FUNCTIONS = ("ow_pre", "ow_ode", "ow_jac", "ow_out", "ow_check", "ow_update", "ow_start")
 SOLVER_TOLERANCE = "solver.tolerance"
 SOLVER_MAX_STEP = "solver.maxStep"
 SOLVER_SECONDS = ("solver.odeSeconds", "solver.jacobianSeconds")
@@ -175,6 +178,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         add(s.name, "output" if s.is_output else "local", description=s.description or "", unit=s.unit)
         y.append(expr)
     assertions: list[AssertionInfo] = []
+    monitor_first = len(y)
     for k, a in enumerate(flat.assertions):
         flag = add(f"__assert_{k}", "monitor", description=a.message[:200])
         y.append(resolve(a.violated))
@@ -188,6 +192,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         v = add(f"__residual_{k}", "monitor", description=f"Newton residual of {names}")
         y.append(resolve(res))
         residuals.append((names, v.vr))
+    monitor_slice = slice(monitor_first, len(y))
     indicator_offset = len(variables)
     for k, (e, origin) in enumerate(zip(z, [c.origin for c in flat.zero_crossings] + ["when"] * len(flat.reinits))):
         add(f"__event_indicator_{k}", "indicator", description=f"zero crossing of {origin}"[:200])
@@ -245,6 +250,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         ca.Function("ow_ode", [ts, xs, qs], [e_xdot, e_z]),
         ca.Function("ow_jac", [ts, xs, qs], [jac]),
         ca.Function("ow_out", [ts, xs, qs], [e_y]),
+        ca.Function("ow_check", [ts, xs, qs], [e_y[monitor_slice.start:monitor_slice.stop]]),
         ca.Function("ow_update", [ts, xs, qs, ds], [e_xnew, e_dnew]),
         ca.Function("ow_start", [ps], [f_x0]),
     ]
@@ -255,6 +261,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
     integers = [(name, len(variables) + k) for k, name in enumerate(STATISTICS)]
     info = _model_info(flat.name, token, variables, states, assertions, residuals, n_params=len(p),
                        state_offset=state_offset, out_offset=out_offset, n_out=n_out, n_z=len(z),
+                       monitors=(out_offset + monitor_slice.start, monitor_slice.stop - monitor_slice.start),
                        n_d=len(flat.reinits), n_q=int(qs.numel()), seconds_vr=seconds.vr,
                        start_time=start_time, stop_time=stop_time)
     source = cg.dump() + "\n" + info
@@ -295,7 +302,7 @@ def _c_double(v: float) -> str:
 
 def _model_info(model: str, token: str, variables: list[Variable], states, assertions: list[AssertionInfo],
                 residuals: list[tuple[str, int]], *, n_params: int, state_offset: int, out_offset: int, n_out: int,
-                n_z: int, n_d: int, n_q: int, seconds_vr: int, start_time: float, stop_time: float) -> str:
+                n_z: int, monitors: tuple[int, int], n_d: int, n_q: int, seconds_vr: int, start_time: float, stop_time: float) -> str:
     """The ``OW_MODEL`` table of ow_model.h for this model."""
     starts = ", ".join(_c_double(v.start if v.start is not None else 0.0) for v in variables)
     names = ", ".join(_c_string(s.name) for s in states) or "0"
@@ -324,6 +331,8 @@ const ow_model_info OW_MODEL = {{
     .n_states = {len(states)},
     .out_offset = {out_offset},
     .n_out = {n_out},
+    .monitor_offset = {monitors[0]},
+    .n_monitors = {monitors[1]},
     .derivative_offset = {out_offset},
     .n_event_indicators = {n_z},
     .n_discrete = {n_d},

@@ -78,11 +78,15 @@ def _versions() -> str:
     return ";".join(f"{name}={metadata.version(name)}" for name in ("rumoca", "casadi", "fmpy"))
 
 
+# The modules that shape the ME FMU; the compiled FMUs add their own to their key.
+_EXPORTER_MODULES = ("__init__.py", "dae.py", "causalize.py", "export.py")
+
+
 def _exporter_hash() -> str:
     """The exporter's own code is part of the cache key: a fix to it rebuilds every FMU."""
     digest = hashlib.sha256()
-    for path in sorted(Path(__file__).parent.glob("*.py")):
-        digest.update(path.read_bytes())
+    for name in _EXPORTER_MODULES:
+        digest.update((Path(__file__).parent / name).read_bytes())
     return digest.hexdigest()
 
 

@@ -111,6 +111,7 @@ ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, 
     work_size(ow_ode_work, &a, &r, &i, &w);
     work_size(ow_jac_work, &a, &r, &i, &w);
     work_size(ow_out_work, &a, &r, &i, &w);
+    work_size(ow_check_work, &a, &r, &i, &w);
     work_size(ow_update_work, &a, &r, &i, &w);
     work_size(ow_start_work, &a, &r, &i, &w);
     inst->arg = calloc((size_t)a + 1, sizeof(double*));
@@ -252,7 +253,13 @@ static void format_assertion(ow_instance* inst, const ow_assertion* a, char* out
 /* The model's assert() statements, its Newton residuals and the states'
  * finiteness at the current point: an error names the time and the cause. */
 static ow_status check_point(ow_instance* inst) {
-    evaluate_outputs(inst);
+    if (!inst->out_valid && M.n_monitors) {
+        inst->arg[0] = &inst->t;
+        inst->arg[1] = states(inst);
+        inst->arg[2] = inst->q;
+        inst->res[0] = inst->v + M.monitor_offset;
+        ow_check(inst->arg, inst->res, inst->iw, inst->w, 0);
+    }
     char text[1800];
     size_t n = 0;
     int failed = 0;
@@ -582,6 +589,7 @@ static ow_status start_solver(ow_instance* inst) {
     if (flag >= 0 && isfinite(inst->v[M.vr_max_step])) flag = CVodeSetMaxStep(inst->cvode, inst->v[M.vr_max_step]);
     if (flag >= 0) flag = CVodeSetMaxNumSteps(inst->cvode, OW_MAX_SOLVER_STEPS);
     if (flag >= 0) flag = CVodeSetNoInactiveRootWarn(inst->cvode);
+    if (flag >= 0 && inst->stop_time_defined) flag = CVodeSetStopTime(inst->cvode, inst->stop_time);
     return solver_flag(inst, flag, "its set-up");
 }
 
@@ -589,7 +597,9 @@ static ow_status restart_solver(ow_instance* inst) {
     bank_counters(inst);
     inst->stats[OW_STAT_RESTARTS]++;
     load_y(inst);
-    return solver_flag(inst, CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y), "CVodeReInit");
+    int flag = CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y);
+    if (flag >= 0 && inst->stop_time_defined) flag = CVodeSetStopTime(inst->cvode, inst->stop_time);
+    return solver_flag(inst, flag, "CVodeReInit");
 }
 
 ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
@@ -600,7 +610,13 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
     if (!(h >= 0)) return ow_fail(inst, "%s: the communication step %g is negative", M.model_name, h);
     double t_end = t_current + h;
     if (h == 0) return OW_OK;
-    if (CVodeSetStopTime(inst->cvode, t_end) < 0) return solver_flag(inst, -1, "CVodeSetStopTime");
+    if (inst->stop_time_defined && t_end > inst->stop_time * (1 + 1e-12) + 1e-12)
+        return ow_fail(inst, "%s: doStep to t = %.17g, past the stop time %.17g", M.model_name, t_end,
+                       inst->stop_time);
+    /* No stop time at the communication point: the model has no inputs, so
+     * CVODE may step past it and return the interpolated solution there,
+     * instead of cutting its step at every output point.  Only the
+     * experiment's stop time bounds it. */
     while (inst->t < t_end - 1e-13 * fmax(1.0, fabs(t_end))) {
         realtype t_reached = inst->t;
         inst->solver_message[0] = 0;
@@ -625,9 +641,8 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
             if (s != OW_OK) return s;
             s = restart_solver(inst);
             if (s != OW_OK) return s;
-            if (CVodeSetStopTime(inst->cvode, t_end) < 0) return solver_flag(inst, -1, "CVodeSetStopTime");
         } else {
-            break;  /* reached the stop time */
+            break;  /* reached t_end */
         }
     }
     inst->t = t_end;

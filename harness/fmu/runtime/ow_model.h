@@ -23,6 +23,7 @@ OW_DECLARE(ow_pre)    /* (p) -> q: purely parametric subexpressions */
 OW_DECLARE(ow_ode)    /* (t, x, q) -> (xdot, z) */
 OW_DECLARE(ow_jac)    /* (t, x, q) -> dxdot/dx, sparse (CasADi's compressed column format) */
 OW_DECLARE(ow_out)    /* (t, x, q) -> y */
+OW_DECLARE(ow_check)  /* (t, x, q) -> the assertion and residual monitors, a contiguous part of y */
 OW_DECLARE(ow_update) /* (t, x, q, d_pre) -> (x_new, d) */
 OW_DECLARE(ow_start)  /* (p) -> x0 */
 
@@ -50,6 +51,8 @@ typedef struct {
     int n_states;
     int out_offset;               /* vr of y[0], y from ow_out */
     int n_out;
+    int monitor_offset;           /* vr of the first monitor (what ow_check computes) */
+    int n_monitors;
     int derivative_offset;        /* vr of der(x[0]) (the first outputs of ow_out) */
     int n_event_indicators;
     int n_discrete;
