@@ -40,9 +40,16 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def cmd_build(args: argparse.Namespace) -> int:
-    from harness.fmu import build_fmu
+    from harness.fmu import build_compiled, build_fmu
     from harness.simulate import check_valid
 
+    if args.compiled:
+        compiled = build_compiled(args.model, force=args.force, library_file=args.library)
+        state = "cached" if compiled.cached else f"built in {compiled.seconds:.2f} s"
+        for version, fmu in compiled.fmus.items():
+            check_valid(fmu)
+            print(f"{args.model}: FMI {version} ME+CS {fmu} ({state})")
+        return 0
     info = build_fmu(args.model, force=args.force, library_file=args.library)
     check_valid(info.fmu)
     state = "cached" if info.cached else f"built in {info.seconds:.2f} s"
@@ -52,13 +59,25 @@ def cmd_build(args: argparse.Namespace) -> int:
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from harness import native
+    from harness.cosim import simulate_model_cs
+    from harness.fmu import build_compiled, build_fmu
     from harness.simulate import simulate_model
 
     params = _params(args.param)
+    if args.route == "fmu":
+        build_fmu(args.model, library_file=args.library)  # so that the time below is the simulation's
+    elif args.route == "cs":
+        build_compiled(args.model, library_file=args.library)
+    else:
+        native.load(args.model, library_file=args.library)
     t0 = time.perf_counter()
     if args.route == "native":
         result = native.simulate(args.model, stop_time=args.stop_time, tolerance=args.tolerance, params=params,
                                  library_file=args.library)
+    elif args.route == "cs":
+        result = simulate_model_cs(args.model, stop_time=args.stop_time, tolerance=args.tolerance,
+                                   max_step=args.max_step, params=params, library_file=args.library,
+                                   version=args.fmi_version)
     else:
         result = simulate_model(args.model, stop_time=args.stop_time, tolerance=args.tolerance,
                                 max_step=args.max_step, params=params, library_file=args.library)
@@ -68,8 +87,13 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     path = out / f"{args.model}.{args.route}.csv"
     result.to_csv(path)
     span = result.time[-1] - result.time[0]
-    print(f"{args.model} ({args.route}): {len(result.time)} points, {span:g} s of model time in {seconds:.2f} s "
-          f"(real-time factor {span / seconds:.1f}) -> {path}")
+    # The cs route times its integration itself (without unpacking the FMU and reading its description).
+    integration = result.stats.get("integration_seconds", seconds)
+    print(f"{args.model} ({args.route}): {len(result.time)} points, {span:g} s of model time in {integration:.3f} s "
+          f"(real-time factor {span / integration:.1f}; {seconds:.3f} s with set-up) -> {path}")
+    if args.stats:
+        for key, value in result.stats.items():
+            print(f"  {key:28s} {value:g}")
     return 0
 
 
@@ -115,14 +139,20 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("build", help="build the FMU of a model (cached)")
     s.add_argument("model")
     s.add_argument("--force", action="store_true", help="rebuild even if cached")
+    s.add_argument("--compiled", action="store_true",
+                   help="build the FMI 2.0 and 3.0 FMUs with CVODE inside (Model Exchange and Co-Simulation)")
     s.add_argument("--library", type=Path, default=None, help="load the model from this .mo file instead")
     s.set_defaults(run=cmd_build)
     s = sub.add_parser("simulate", help="simulate a model and write its result as CSV")
     s.add_argument("model")
-    s.add_argument("--route", choices=["fmu", "native"], default="fmu")
+    s.add_argument("--route", choices=["fmu", "cs", "native"], default="fmu",
+                   help="fmu: CasADi ME FMU in the harness's Python CVode loop; cs: the compiled Co-Simulation "
+                        "FMU with CVODE inside (Python only between output points); native: Rumoca's simulator")
+    s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0", help="cs route: which compiled FMU")
+    s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
     s.add_argument("--stop-time", type=float, default=None)
     s.add_argument("--tolerance", type=float, default=None)
-    s.add_argument("--max-step", type=float, default=None, help="FMU route: bound on the solver step")
+    s.add_argument("--max-step", type=float, default=None, help="fmu/cs routes: bound on the solver step")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
     s.add_argument("--out", default="build/results")
     s.add_argument("--library", type=Path, default=None, help="load the model from this .mo file instead")

@@ -107,8 +107,9 @@ def simulate_cs(
     if fixed:
         raise SimulationError(name, ROUTE, f"{fixed} cannot be set: computed from other parameters or the equations "
                               "(set the parameters they depend on)")
-    values[SOLVER_TOLERANCE] = options.tolerance
-    values[SOLVER_MAX_STEP] = options.max_step if options.max_step is not None else options.interval()
+    # Settings given as parameters win over the options (the FMU checks both).
+    values.setdefault(SOLVER_TOLERANCE, options.tolerance)
+    values.setdefault(SOLVER_MAX_STEP, options.max_step if options.max_step is not None else options.interval())
     outputs = default_outputs(md) if outputs is None else outputs
     missing = sorted(set(outputs) - set(variables))
     if missing:

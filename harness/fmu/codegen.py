@@ -242,6 +242,12 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         extracted, qsyms, qvals = [f_xdot, f_z, f_y, f_xnew, f_dnew], [], []
     qs = ca.vertcat(*qsyms) if qsyms else Sym(0, 1)
     qv = ca.vertcat(*qvals) if qvals else Sym(0, 1)
+    # An extracted part may itself refer to earlier extracted parts (seen with an
+    # expanded Newton iteration): resolve them in terms of p alone.
+    for _ in range(50):
+        if not qsyms or not ca.depends_on(qv, qs):
+            break
+        qv = ca.substitute(qv, qs, qv)
     e_xdot, e_z, e_y, e_xnew, e_dnew = extracted
     jac = ca.jacobian(e_xdot, xs) if len(x) else Sym(0, 0)
 

@@ -66,9 +66,13 @@ static void work_size(int (*work)(ow_int*, ow_int*, ow_int*, ow_int*), ow_int* a
     if (sw > *w) *w = sw;
 }
 
+/* CasADi's compressed pattern is {nrow, ncol, colind[ncol+1], row[nnz]}, except that a
+ * dense matrix is stored as {nrow, ncol, 1} (colind[0] is 0 for every other pattern). */
+static int jac_is_dense(void) { return ow_jac_sparsity_out(0)[2] == 1; }
+
 static int jac_nnz(void) {
     const ow_int* sp = ow_jac_sparsity_out(0);
-    return (int)sp[2 + sp[1]];
+    return jac_is_dense() ? (int)(sp[0] * sp[1]) : (int)sp[2 + sp[1]];
 }
 
 static double* zeros(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
@@ -516,15 +520,19 @@ static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data
     if (flag) return -1;
     /* CasADi's compressed columns into CVODE's dense matrix. */
     const ow_int* sp = ow_jac_sparsity_out(0);
-    ow_int ncol = sp[1];
-    const ow_int* colind = sp + 2;
-    const ow_int* row = sp + 3 + ncol;
-    SUNMatZero(J);
-    for (ow_int c = 0; c < ncol; c++) {
-        double* column = SM_COLUMN_D(J, c);
-        for (ow_int k = colind[c]; k < colind[c + 1]; k++) column[row[k]] = inst->jac_nz[k];
+    ow_int nrow = sp[0], ncol = sp[1];
+    if (jac_is_dense()) {
+        for (ow_int c = 0; c < ncol; c++) memcpy(SM_COLUMN_D(J, c), inst->jac_nz + c * nrow, sizeof(double) * nrow);
+    } else {
+        const ow_int* colind = sp + 2;
+        const ow_int* row = sp + 3 + ncol;
+        SUNMatZero(J);
+        for (ow_int c = 0; c < ncol; c++) {
+            double* column = SM_COLUMN_D(J, c);
+            for (ow_int k = colind[c]; k < colind[c + 1]; k++) column[row[k]] = inst->jac_nz[k];
+        }
     }
-    return finite_all(inst->jac_nz, (int)colind[ncol]) ? 0 : 1;
+    return finite_all(inst->jac_nz, jac_nnz()) ? 0 : 1;
 }
 
 static void solver_error(int code, const char* module, const char* function, char* msg, void* data) {
