@@ -1,0 +1,62 @@
+"""The cs route (compiled FMU, CVODE inside) against the ME route on every example.
+
+Both routes integrate the same equations (one ExplicitModel) with CVODE at
+the same tolerance but along different step sequences, so their results must
+agree within a tube of 1e-4 of each signal's range, and they must find the
+same state events.  The cs result (output grid only) is the reference: the ME
+result, which also holds the samples at events, is interpolated onto its grid.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harness import library
+from harness.cosim import simulate_model_cs
+from harness.result import compare
+from harness.simulate import EventLog, simulate_model
+
+EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name]
+TUBE = 1e-4
+# Both solvers run far tighter than the examples' 1e-6, so that the comparison measures
+# the routes and not their step sequences: at 1e-8 the ME route (fmpy's loop) was seen
+# 0.08% off in the drive torque 9 ms after the first roller hand-over, where the cs route
+# agreed with both routes run at a maximum step of 1e-4 s.
+TOLERANCE = 1e-10
+EVENT_TIME = 1e-6
+
+
+def test_examples_are_found() -> None:
+    assert len(EXAMPLES) >= 10
+
+
+@pytest.mark.parametrize("model", EXAMPLES, ids=lambda m: m.rsplit(".", 2)[-2] + "." + m.rsplit(".", 1)[-1])
+def test_cs_route_matches_the_me_route(model: str) -> None:
+    me_events, cs_events = EventLog(), EventLog()
+    me = simulate_model(model, tolerance=TOLERANCE, events=me_events)
+    cs = simulate_model_cs(model, tolerance=TOLERANCE, events=cs_events)
+    # Calculated parameters are declared as such in the compiled FMUs (CasADi's FMU calls them outputs):
+    # every signal of the cs route must be on the ME route.
+    assert set(cs.names) <= set(me.names), sorted(set(cs.names) - set(me.names))[:10]
+    failures = compare(me, cs, tol=TUBE)
+    assert not failures, f"{model}: cs and ME routes differ:\n" + "\n".join(failures[:10])
+    assert len(cs_events.times) == len(me_events.times), (cs_events.times, me_events.times)
+    np.testing.assert_allclose(cs_events.times, me_events.times, atol=EVENT_TIME, rtol=0)
+
+
+def test_fmi2_and_fmi3_cs_fmus_give_the_same_result() -> None:
+    model = "OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig"
+    three = simulate_model_cs(model, stop_time=0.6, version="3.0")
+    two = simulate_model_cs(model, stop_time=0.6, version="2.0")
+    for name in ("wheel.fGround[1]", "wheel.fGround[3]", "drive.tau"):
+        np.testing.assert_array_equal(three[name], two[name])  # one runtime, one model code
+
+
+def test_cs_route_reports_the_solver_counters() -> None:
+    r = simulate_model_cs("OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig", stop_time=0.6)
+    for key in ("steps", "rhsEvaluations", "jacobianEvaluations", "rootEvaluations", "events", "newtonFailures",
+                "errorTestFailures", "restarts", "odeSeconds", "jacobianSeconds", "integration_seconds"):
+        assert key in r.stats
+    assert r.stats["events"] >= 1 and r.stats["restarts"] == r.stats["events"]
+    assert 0 < r.stats["jacobianEvaluations"] < r.stats["rhsEvaluations"]
