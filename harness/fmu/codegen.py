@@ -308,7 +308,8 @@ def _c_double(v: float) -> str:
 
 def _model_info(model: str, token: str, variables: list[Variable], states, assertions: list[AssertionInfo],
                 residuals: list[tuple[str, int]], *, n_params: int, state_offset: int, out_offset: int, n_out: int,
-                n_z: int, monitors: tuple[int, int], n_d: int, n_q: int, seconds_vr: int, start_time: float, stop_time: float) -> str:
+                n_z: int, monitors: tuple[int, int], n_d: int, n_q: int, seconds_vr: int, start_time: float,
+                stop_time: float) -> str:
     """The ``OW_MODEL`` table of ow_model.h for this model."""
     starts = ", ".join(_c_double(v.start if v.start is not None else 0.0) for v in variables)
     names = ", ".join(_c_string(s.name) for s in states) or "0"

@@ -440,20 +440,23 @@ ow_status ow_set_time(ow_instance* inst, double t) {
 }
 
 ow_status ow_set_states(ow_instance* inst, const double x[], size_t n) {
-    if (n != (size_t)M.n_states) return ow_fail(inst, "%s: %zu states set, the model has %d", M.model_name, n, M.n_states);
+    if (n != (size_t)M.n_states)
+        return ow_fail(inst, "%s: %zu states set, the model has %d", M.model_name, n, M.n_states);
     if (n) memcpy(states(inst), x, sizeof(double) * n);
     inst->out_valid = 0;
     return OW_OK;
 }
 
 ow_status ow_get_states(ow_instance* inst, double x[], size_t n) {
-    if (n != (size_t)M.n_states) return ow_fail(inst, "%s: %zu states asked for, the model has %d", M.model_name, n, M.n_states);
+    if (n != (size_t)M.n_states)
+        return ow_fail(inst, "%s: %zu states asked for, the model has %d", M.model_name, n, M.n_states);
     if (n) memcpy(x, states(inst), sizeof(double) * n);
     return OW_OK;
 }
 
 ow_status ow_get_derivatives(ow_instance* inst, double dx[], size_t n) {
-    if (n != (size_t)M.n_states) return ow_fail(inst, "%s: %zu derivatives asked for, the model has %d", M.model_name, n, M.n_states);
+    if (n != (size_t)M.n_states)
+        return ow_fail(inst, "%s: %zu derivatives asked for, the model has %d", M.model_name, n, M.n_states);
     evaluate_ode(inst, inst->t, states(inst));
     if (n) memcpy(dx, inst->xdot, sizeof(double) * n);
     return OW_OK;
@@ -461,7 +464,8 @@ ow_status ow_get_derivatives(ow_instance* inst, double dx[], size_t n) {
 
 ow_status ow_get_event_indicators(ow_instance* inst, double z[], size_t n) {
     if (n != (size_t)M.n_event_indicators)
-        return ow_fail(inst, "%s: %zu event indicators asked for, the model has %d", M.model_name, n, M.n_event_indicators);
+        return ow_fail(inst, "%s: %zu event indicators asked for, the model has %d", M.model_name, n,
+                       M.n_event_indicators);
     evaluate_ode(inst, inst->t, states(inst));
     if (n) memcpy(z, inst->z, sizeof(double) * n);
     return OW_OK;
@@ -614,7 +618,8 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
     if (inst->mode != OW_STEP) return ow_fail(inst, "%s: doStep called outside step mode", M.model_name);
     double scale = fmax(1.0, fabs(inst->t));
     if (fabs(t_current - inst->t) > 1e-9 * scale)
-        return ow_fail(inst, "%s: doStep from t = %.17g, but the FMU is at t = %.17g", M.model_name, t_current, inst->t);
+        return ow_fail(inst, "%s: doStep from t = %.17g, but the FMU is at t = %.17g", M.model_name, t_current,
+                       inst->t);
     if (!(h >= 0)) return ow_fail(inst, "%s: the communication step %g is negative", M.model_name, h);
     double t_end = t_current + h;
     if (h == 0) return OW_OK;
