@@ -31,14 +31,18 @@ class Result:
 
     ``time`` is non-decreasing (events may repeat a time point); every array
     in ``signals`` has the same length as ``time``. ``model`` and ``route``
-    say where the result comes from; ``warnings`` holds the messages of the
-    model's warning-level assertions that failed during the run (with the time).
+    say where the result comes from; ``stats`` holds the solver's counters
+    where the route reports them (steps, right-hand sides, Jacobians, events,
+    Newton failures, seconds spent in the model); ``warnings`` holds the
+    messages of the model's warning-level assertions that failed during the
+    run (with the time).
     """
 
     time: np.ndarray
     signals: dict[str, np.ndarray] = field(default_factory=dict)
     model: str = ""
     route: str = ""
+    stats: dict[str, float] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -95,7 +99,7 @@ class Result:
     def select(self, names: Iterable[str]) -> Result:
         """A new Result with only the given signals (raises KeyError for a missing one)."""
         return Result(self.time.copy(), {n: self[n].copy() for n in names if n != "time"}, self.model, self.route,
-                      list(self.warnings))
+                      stats=dict(self.stats), warnings=list(self.warnings))
 
     def to_csv(self, path: Path | str) -> Path:
         """Write the result in the MSL reference-results CSV layout; returns the path."""

@@ -39,6 +39,9 @@ from harness.errors import UnsupportedConstructError
 from harness.fmu.dae import FlatModel, Scalar
 
 NEWTON_TOLERANCE = 1e-12
+# Linear blocks up to this size are solved by Cramer's rule: plain arithmetic that
+# the compiled route can expand to scalar code (a casadi.solve node cannot be).
+CRAMER_MAX = 3
 NEWTON_ITERATIONS = 50
 
 
@@ -58,6 +61,27 @@ class ExplicitModel:
     aliases: dict[str, ca.MX] = field(default_factory=dict)  # eliminated state -> expression in states
     blocks: list[Block] = field(default_factory=list)
     nonlinear_residuals: list[tuple[str, ca.MX]] = field(default_factory=list)
+
+
+def _cramer(a: ca.MX, b: ca.MX) -> ca.MX:
+    """Solve ``a*x = b`` for a 2x2 or 3x3 ``a`` by Cramer's rule (cofactors over the determinant)."""
+    n = a.shape[0]
+    if n == 2:
+        det = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+        return ca.vertcat(b[0] * a[1, 1] - a[0, 1] * b[1], a[0, 0] * b[1] - b[0] * a[1, 0]) / det
+
+    def det3(m: list[list[ca.MX]]) -> ca.MX:
+        return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+
+    rows = [[a[i, j] for j in range(3)] for i in range(3)]
+    det = det3(rows)
+    out = []
+    for k in range(3):
+        replaced = [[b[i] if j == k else rows[i][j] for j in range(3)] for i in range(3)]
+        out.append(det3(replaced) / det)
+    return ca.vertcat(*out)
 
 
 def _parameter_names(flat: FlatModel) -> set[str]:
@@ -489,6 +513,8 @@ def causalize(flat: FlatModel) -> ExplicitModel:
             rest = ca.substitute(rb, ub, ca.DM.zeros(ub.shape))
             if len(cols) == 1:
                 sol = -rest / jac
+            elif len(cols) <= CRAMER_MAX:
+                sol = _cramer(jac, -rest)
             else:
                 sol = ca.solve(jac, -rest)
             blocks.append(Block(names, True))

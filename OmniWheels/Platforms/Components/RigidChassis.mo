@@ -135,9 +135,13 @@ equation
       carrierAxes[i, k, 1] = cos(mountYaw[i])*T[k, 1] + sin(mountYaw[i])*T[k, 2];
       carrierAxes[i, k, 2] = -sin(mountYaw[i])*T[k, 1] + cos(mountYaw[i])*T[k, 2];
     end for;
-    // Yaw-pitch-roll angles of the carrier axes T*Rz(mountYaw[i]) (Interfaces.Carrier).
-    mount[i].angles = {atan2(carrierAxes[i, 2, 1], carrierAxes[i, 1, 1]), asin(-carrierAxes[i, 3, 1]),
-      atan2(carrierAxes[i, 3, 2], T[3, 3])};
+    // Yaw-pitch-roll angles of the carrier axes T*Rz(mountYaw[i]) (Interfaces.Carrier). The yaw
+    // is psi + mountYaw[i] plus the small correction that pitch and roll make, so that it is
+    // continuous (atan2 of the axes alone would jump by 2*pi at +-180 deg).
+    mount[i].angles = {angles[1] + mountYaw[i] + atan2(
+      carrierAxes[i, 2, 1]*cos(angles[1] + mountYaw[i]) - carrierAxes[i, 1, 1]*sin(angles[1] + mountYaw[i]),
+      carrierAxes[i, 1, 1]*cos(angles[1] + mountYaw[i]) + carrierAxes[i, 2, 1]*sin(angles[1] + mountYaw[i])),
+      asin(-carrierAxes[i, 3, 1]), atan2(carrierAxes[i, 3, 2], T[3, 3])};
   end for;
 
   rCentre = r - T*rCM;
