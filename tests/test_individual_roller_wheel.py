@@ -31,7 +31,7 @@ from scipy.integrate import solve_ivp
 from harness import native
 from harness.errors import SimulationError
 from harness.simulate import EventLog, simulate_model
-from harness.tmeasy import X_2NOM, X_NOM, Y_2NOM, Y_NOM, FZ_NOM, line_through, quadratic_through
+from harness.tmeasy import X_2NOM, X_NOM, Y_2NOM, Y_NOM, FZ_NOM, Table, line_through, quadratic_through
 
 IRW_RIG = "OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig"
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
@@ -289,6 +289,21 @@ def variants_library(folder=None):
             "  OmniWheels.Wheels.Examples.CoastingOmniWheel rig(\n"
             "    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel(nRollers=8));\n"
             "end CoastingIRW;\n", encoding="utf-8")
+        # The roller tables changed in Modelica source (a modifier, as a user writes it), on the
+        # rig (FMU route) and on the coasting mass (native route): see TABLE_CHANGES.
+        names.append("IrwTables")
+        (examples / "IrwTables.mo").write_text(
+            "within OmniWheels.Wheels.Examples;\n"
+            'model IrwTables "The individual-roller rig with changed roller tables"\n'
+            f"  extends OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig(wheel({TABLE_MODIFIER}));\n"
+            "end IrwTables;\n", encoding="utf-8")
+        names.append("CoastingIRWTables")
+        (examples / "CoastingIRWTables.mo").write_text(
+            "within OmniWheels.Wheels.Examples;\n"
+            'model CoastingIRWTables "The coasting individual-roller wheel with changed roller tables"\n'
+            "  OmniWheels.Wheels.Examples.CoastingOmniWheel rig(\n"
+            f"    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel(nRollers=8, {TABLE_MODIFIER}));\n"
+            "end CoastingIRWTables;\n", encoding="utf-8")
         for case, modifier in SOURCE_BAD.items():
             names.append(f"IrwBad_{case}")
             (examples / f"IrwBad_{case}.mo").write_text(
@@ -331,6 +346,18 @@ SOURCE_BAD = {
 }
 SOURCE_BAD_KEYS = {"nRollers_2": "nRollers_2", "R0_zero": "roller_radius_equals_wheel_radius",
                    "rollerInertia_zero": "rollerInertia_zero", "roller_table": "roller_table_invalid"}
+
+# Changed roller tables (each field of each table moved, within the valid ranges) for the tests
+# that the x tables reach the axial force and the y tables the rolling force (issue 10).
+TABLE_CHANGES = {
+    "xNom": Table(47000.0, 0.16, 2900.0, 0.42, 2650.0),
+    "x2Nom": Table(79000.0, 0.15, 5500.0, 0.63, 4800.0),
+    "yNom": Table(42000.0, 0.2, 2650.0, 0.58, 2400.0),
+    "y2Nom": Table(55000.0, 0.24, 4700.0, 0.78, 4300.0),
+}
+TABLE_MODIFIER = "rollerData(" + ", ".join(
+    f"{name}(" + ", ".join(f"{k}={v!r}" for k, v in vars(table).items()) + ")"
+    for name, table in TABLE_CHANGES.items()) + ")"
 
 # --- ripple ----------------------------------------------------------------------------------
 
@@ -612,3 +639,63 @@ def test_coasting_native_route_never_gains_energy() -> None:
         energy += 0.5 * J_ROLLER * np.asarray(r[f"rig.wheel.w[{i}]"]) ** 2
     assert energy[-1] < 0.9 * energy[0]
     assert np.max(np.diff(energy)) <= 1e-9 * energy[0]
+
+
+# --- the rollers' tables: x tables along the roller axis, y tables along the rolling direction ----
+#
+# Issue 10: OpenModelica kept a record-constructor binding of DirectionalTireForce.atTwiceNom (the
+# longitudinal 2*FzNom table) and dropped the wheel's field modifiers, so every roller's rolling
+# direction used x2Nom there. The curve parameters each roller computes at its load are compared
+# with the closed forms of eq. (3) (quadratic for dF0, FM, FS; linear for sM, sS) at that load.
+
+CURVE_FIELDS = ("dF0", "sM", "FM", "sS", "FS")
+
+
+def curve_at(load: np.ndarray, nom: Table, twice: Table) -> dict[str, np.ndarray]:
+    """The five curve parameters at the loads (negative load counts as zero), after eq. (3)."""
+    fz = np.maximum(load, 0.0)
+    quad = {"dF0", "FM", "FS"}
+    return {k: (quadratic_through if k in quad else line_through)(fz, FZ_NOM, getattr(nom, k), getattr(twice, k))
+            for k in CURVE_FIELDS}
+
+
+TABLE_ROUTES = {
+    # id: (route, model, library variant?, prefix of the wheel, runtime parameters, tables)
+    "fmu_defaults": ("fmu", IRW_RIG, False, "wheel.", {}, (X_NOM, X_2NOM, Y_NOM, Y_2NOM)),
+    "fmu_changed_at_runtime": ("fmu", IRW_RIG, False, "wheel.",
+                               {f"wheel.rollerData.{n}.{k}": v for n, tb in TABLE_CHANGES.items()
+                                for k, v in vars(tb).items()},
+                               tuple(TABLE_CHANGES.values())),
+    "fmu_changed_in_source": ("fmu", "OmniWheels.Wheels.Examples.IrwTables", True, "wheel.", {},
+                              tuple(TABLE_CHANGES.values())),
+    "native_defaults": ("native", COASTING_IRW, True, "rig.wheel.", {}, (X_NOM, X_2NOM, Y_NOM, Y_2NOM)),
+    "native_changed_in_source": ("native", "OmniWheels.Wheels.Examples.CoastingIRWTables", True, "rig.wheel.", {},
+                                 tuple(TABLE_CHANGES.values())),
+}
+
+
+@pytest.mark.parametrize("case", list(TABLE_ROUTES), ids=list(TABLE_ROUTES))
+def test_roller_curves_use_x_tables_axially_and_y_tables_rolling(case: str) -> None:
+    route, model, variant, prefix, params, (x_nom, x_2nom, y_nom, y_2nom) = TABLE_ROUTES[case]
+    lib = variants_library() if variant else None
+    if route == "fmu":
+        r = simulate_model(model, stop_time=0.6, interval=INTERVAL, tolerance=1e-8, params=params, library_file=lib)
+    else:
+        r = native.simulate(model, stop_time=0.3, interval=1e-3, tolerance=1e-8, params=params, library_file=lib)
+    loads_seen = []
+    for i in range(1, 9):
+        load = np.asarray(r[f"{prefix}fz[{i}]"])
+        loads_seen.append(load.max())
+        for direction, (nom, twice) in (("axial", (x_nom, x_2nom)), ("rolling", (y_nom, y_2nom))):
+            expected = curve_at(load, nom, twice)
+            for k in CURVE_FIELDS:
+                got = np.asarray(r[f"{prefix}{direction}[{i}].curve.{k}"])
+                np.testing.assert_allclose(got, expected[k], rtol=1e-9, atol=1e-9 * abs(getattr(twice, k)),
+                                           err_msg=f"{direction}[{i}].curve.{k}")
+    # The test tells the tables apart: what OpenModelica read before the fix (the rolling
+    # direction with x2Nom as its 2*FzNom table) differs from the y tables at the loads seen by
+    # far more than the tolerance.
+    peak = np.array([max(loads_seen)])
+    assert peak[0] > 100.0
+    right, misread = curve_at(peak, y_nom, y_2nom), curve_at(peak, y_nom, x_2nom)
+    assert max(abs(misread[k][0] - right[k][0]) / abs(right[k][0]) for k in CURVE_FIELDS) > 1e-2

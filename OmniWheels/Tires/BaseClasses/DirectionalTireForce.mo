@@ -5,10 +5,10 @@ model DirectionalTireForce
     annotation (Dialog(group="Load tables"));
   parameter OmniWheels.Tires.Records.CurveTable atNom "Curve at FzNom"
     annotation (Dialog(group="Load tables"));
-  // A record-constructor binding rather than field modifiers: Rumoca passes a
-  // record declared with field modifiers on as those modifiers, ignoring the
-  // user's changes to it.
-  parameter OmniWheels.Tires.Records.CurveTable atTwiceNom = OmniWheels.Tires.Records.CurveTable(
+  // Defaults as field modifiers, never a record-constructor binding: OpenModelica
+  // keeps a binding and drops a user's field modifiers, Rumoca does the opposite
+  // (UsersGuide.ToolNeutralModelica). Change the table field by field.
+  parameter OmniWheels.Tires.Records.CurveTable atTwiceNom(
     dF0=83000, sM=0.14, FM=5800, sS=0.6, FS=5000) "Curve at 2*FzNom"
     annotation (Dialog(group="Load tables"));
   parameter Units.TranslationalSpringConstant c = 1e5 "Tire stiffness along the axis (>= 0)"
@@ -28,8 +28,14 @@ model DirectionalTireForce
   Units.SlipRatio s "Slip along the axis, -vSlip/(vRoll + vNum) (eqs. 5 and 6)";
   Units.Force F "Dynamic force on the wheel along the axis (opposes vSlip)";
 
+  // The tables are passed on field by field: Rumoca would pass a record declared
+  // with field modifiers on as those modifiers, losing the user's changes.
   OmniWheels.Tires.BaseClasses.LoadDependentCurve curve(
-    FzNom=FzNom, atNom=atNom, atTwiceNom=atTwiceNom, name=name) "Curve at the load";
+    FzNom=FzNom,
+    atNom(dF0=atNom.dF0, sM=atNom.sM, FM=atNom.FM, sS=atNom.sS, FS=atNom.FS),
+    atTwiceNom(dF0=atTwiceNom.dF0, sM=atTwiceNom.sM, FM=atTwiceNom.FM, sS=atTwiceNom.sS,
+      FS=atTwiceNom.FS),
+    name=name) "Curve at the load";
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflection(
     c=c, d=d, cName=cName, dName=dName) "First-order dynamics";
 

@@ -27,10 +27,13 @@ protected
   Units.Force FzPos "Load, not negative";
   Units.Force FzShape "Load at which the shape ratio sRef is evaluated";
 
-  OmniWheels.Tires.BaseClasses.CurveTableCheck checkNom(table=atNom, name=name + "Nom")
-    "Checks the table at FzNom";
-  OmniWheels.Tires.BaseClasses.CurveTableCheck checkTwiceNom(table=atTwiceNom, name=name + "2Nom")
-    "Checks the table at 2*FzNom";
+  // Field by field, as every record of the library is passed on (UsersGuide.ToolNeutralModelica).
+  OmniWheels.Tires.BaseClasses.CurveTableCheck checkNom(
+    table(dF0=atNom.dF0, sM=atNom.sM, FM=atNom.FM, sS=atNom.sS, FS=atNom.FS),
+    name=name + "Nom") "Checks the table at FzNom";
+  OmniWheels.Tires.BaseClasses.CurveTableCheck checkTwiceNom(
+    table(dF0=atTwiceNom.dF0, sM=atTwiceNom.sM, FM=atTwiceNom.FM, sS=atTwiceNom.sS, FS=atTwiceNom.FS),
+    name=name + "2Nom") "Checks the table at 2*FzNom";
 
 equation
   assert(FzNom > 0, "FzNom = " + String(FzNom)

@@ -6,12 +6,19 @@ partial model PartialRillTire
   Units.SlipRatio sx "Longitudinal slip, -vSx/vRef (> 0 when driving)";
   Units.SlipRatio sy "Lateral slip, -vSy/vRef";
 
+  // The tables are passed on field by field (UsersGuide.ToolNeutralModelica).
   OmniWheels.Tires.BaseClasses.LoadDependentCurve curveX(
-    FzNom=data.FzNom, atNom=data.xNom, atTwiceNom=data.x2Nom, name="data.x")
-    "Longitudinal curve at the load";
+    FzNom=data.FzNom,
+    atNom(dF0=data.xNom.dF0, sM=data.xNom.sM, FM=data.xNom.FM, sS=data.xNom.sS, FS=data.xNom.FS),
+    atTwiceNom(dF0=data.x2Nom.dF0, sM=data.x2Nom.sM, FM=data.x2Nom.FM, sS=data.x2Nom.sS,
+      FS=data.x2Nom.FS),
+    name="data.x") "Longitudinal curve at the load";
   OmniWheels.Tires.BaseClasses.LoadDependentCurve curveY(
-    FzNom=data.FzNom, atNom=data.yNom, atTwiceNom=data.y2Nom, name="data.y")
-    "Lateral curve at the load";
+    FzNom=data.FzNom,
+    atNom(dF0=data.yNom.dF0, sM=data.yNom.sM, FM=data.yNom.FM, sS=data.yNom.sS, FS=data.yNom.FS),
+    atTwiceNom(dF0=data.y2Nom.dF0, sM=data.y2Nom.sM, FM=data.y2Nom.FM, sS=data.y2Nom.sS,
+      FS=data.y2Nom.FS),
+    name="data.y") "Lateral curve at the load";
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflectionX(
     c=data.cx, d=data.dx, cName="data.cx", dName="data.dx") "Longitudinal dynamics, eq. (2)";
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflectionY(

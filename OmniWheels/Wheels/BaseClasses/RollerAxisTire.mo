@@ -10,7 +10,7 @@ model RollerAxisTire
   Units.Velocity vSfw "Slip velocity of the contact point along the roller axis We_fw (eq. 6)";
 
   // The tables are passed field by field: Rumoca loses changes to a record
-  // passed on whole (see the Tires package documentation).
+  // passed on whole (UsersGuide.ToolNeutralModelica).
   OmniWheels.Tires.BaseClasses.DirectionalTireForce force(
     FzNom=data.FzNom,
     atNom(dF0=data.xNom.dF0, sM=data.xNom.sM, FM=data.xNom.FM, sS=data.xNom.sS, FS=data.xNom.FS),
