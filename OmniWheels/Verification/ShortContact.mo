@@ -27,9 +27,11 @@ equation
   pen = x - x_w;
   der(x) = v;
   m*der(v) = F;
-  // Plain if: entering the fence is a state event. A solver without event
+  // Plain ifs: entering the fence is a state event. A solver without event
   // detection whose step jumps from pen < 0 to pen > w never sees a force.
-  F = if pen > 0 and pen < w then -c*pen else 0;
+  // Nested rather than "pen > 0 and pen < w", so that every tool locates each
+  // relation on its own (UsersGuide.ToolNeutralModelica).
+  F = if pen > 0 then (if pen < w then -c*pen else 0) else 0;
 
   annotation (
     experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-6),
