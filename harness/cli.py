@@ -1,4 +1,4 @@
-"""Command line: ``python -m harness list|build|simulate|check|demo``.
+"""Command line: ``python -m harness list|build|simulate|check|lint|demo``.
 
 Every harness error is printed as one message naming the model and the
 problem (with the compiler's diagnostics where there are some) and gives exit
@@ -99,6 +99,12 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 1 if failures else 0
 
 
+def cmd_lint(args: argparse.Namespace) -> int:
+    from harness import lint
+
+    return lint.main(args.root, args.rule or None)
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from harness.report import run_demo
 
@@ -130,6 +136,11 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("check", help="build, validate and simulate every model")
     s.add_argument("models", nargs="*")
     s.set_defaults(run=cmd_check)
+    s = sub.add_parser("lint", help="check the library's rules (documentation, units, diagrams, ...); "
+                                    "prints path:line: rule: message")
+    s.add_argument("--root", type=Path, default=None, help="library folder (default: the OmniWheels library)")
+    s.add_argument("--rule", action="append", default=[], help="run only this rule (repeatable)")
+    s.set_defaults(run=cmd_lint)
     s = sub.add_parser("demo", help="build the example FMUs, simulate, write plots and a report")
     s.add_argument("models", nargs="*")
     s.add_argument("--out", default="build/demo")

@@ -37,10 +37,12 @@ _WITHIN = re.compile(r"^\s*within\b\s*(?P<name>[A-Za-z_][\w.]*)?\s*;")
 class LibraryScanError(HarnessError):
     """The scanner could not make sense of a Modelica source file."""
 
-    def __init__(self, path: Path | str, problem: str) -> None:
+    def __init__(self, path: Path | str, problem: str, line: int | None = None) -> None:
         self.path = str(path)
         self.problem = problem
-        super().__init__(f"cannot scan Modelica file {self.path}: {problem}")
+        self.line = line
+        where = f"{self.path}:{line}" if line is not None else self.path
+        super().__init__(f"cannot scan Modelica file {where}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -101,7 +103,8 @@ class ModelicaClass:
 
     ``body`` is the masked text of the class's own definition (comments
     removed, string contents blanked, nested classes blanked out), for
-    further light analysis such as connector balance.
+    further light analysis such as connector balance; ``offset`` is where it
+    starts in the file, so ``offset + i`` in the file is ``body[i]``.
     """
 
     name: str
@@ -114,6 +117,7 @@ class ModelicaClass:
     short: bool = False
     prefixes: tuple[str, ...] = ()
     body: str = field(default="", repr=False, compare=False)
+    offset: int = field(default=0, compare=False)
 
     @property
     def short_name(self) -> str:
@@ -390,6 +394,7 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
                     short=True,
                     prefixes=prefixes,
                     body=defn,
+                    offset=m.start(),
                 )
                 found.append((m.start(), cls))
                 if stack:
@@ -409,7 +414,8 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
                 )
             )
     if stack:
-        raise LibraryScanError(path, f"class {stack[-1].full} has no matching 'end {stack[-1].name};'")
+        raise LibraryScanError(path, f"class {stack[-1].full} has no matching 'end {stack[-1].name};'",
+                               line=text.count("\n", 0, stack[-1].start) + 1)
     found.sort(key=lambda item: item[0])
     return [cls for _, cls in found]
 
@@ -458,6 +464,7 @@ def _make_class(top: _Open, path: Path, own: str) -> ModelicaClass:
         short=False,
         prefixes=top.prefixes,
         body=own,
+        offset=top.start,
     )
 
 

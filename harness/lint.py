@@ -1,0 +1,486 @@
+"""The library check, ``python -m harness lint``: rules every class of the library keeps.
+
+Each rule returns :class:`Finding` objects that name the file and line
+(``path:line: rule: message``). The rules:
+
+``documentation``
+    every public class has a description string and ``Documentation(info=...)``
+    (unit types, short ``type`` definitions as in ``Modelica.Units.SI``, need
+    the description only);
+``unit``
+    every ``Real`` parameter and variable (and every ``RealInput``/``RealOutput``
+    component) has a unit or is declared with a type from ``OmniWheels.Units``.
+    Exempt are constants and what is unit-polymorphic as in the MSL: the
+    inputs and outputs of functions (``Modelica.Math``) and the generic signal
+    blocks of ``OmniWheels.Blocks`` (``Modelica.Blocks``), whose values take
+    the unit of what they are called with or connected to;
+``placement``
+    every component of a model or block whose type is a model, block or
+    connector has a ``Placement``; every ``connect`` has a ``Line``;
+``experiment``
+    every example (a non-partial model in an ``Examples`` package, or any
+    model with an ``experiment`` annotation) gives StartTime, StopTime,
+    Interval and Tolerance;
+``package-order``
+    every ``package.order`` lists exactly the classes of its folder, once each;
+``constrainedby``
+    every ``replaceable`` component or class has a ``constrainedby`` clause;
+``connector-balance``
+    every physical connector has as many flow as potential variables;
+``record-binding``
+    no record parameter has both a whole-record binding and field-by-field
+    modifications (OpenModelica and Rumoca read that differently);
+``event-condition``
+    no event condition (``if``/``elseif``/``when`` outside ``noEvent`` and
+    outside functions) combines relations with ``and``/``or``, unless it
+    depends on parameters only.
+
+See ``OmniWheels.UsersGuide.ToolNeutralModelica`` for the last two.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from harness import library
+from harness.connectors import connector_balance
+from harness.errors import HarnessError
+from harness.mo_elements import Component, Elements, Modifier
+from harness.mo_index import LibraryIndex
+from harness.mo_scan import LibraryScanError, ModelicaClass, mask, matching_paren, scan_source, split_top
+
+__all__ = ["Finding", "RULES", "lint", "main"]
+
+EXPERIMENT_KEYS = ("StartTime", "StopTime", "Interval", "Tolerance")
+GENERIC_SIGNAL_PACKAGE = "OmniWheels.Blocks."
+
+
+@dataclass(frozen=True, order=True)
+class Finding:
+    """One violated rule at one place."""
+
+    path: Path
+    line: int
+    rule: str
+    message: str = field(compare=False)
+
+    def __str__(self) -> str:
+        """``path:line: rule: message`` with the path relative to the working directory when inside it."""
+        try:
+            shown = self.path.resolve().relative_to(Path.cwd().resolve())
+        except ValueError:
+            shown = self.path
+        return f"{shown}:{self.line}: {self.rule}: {self.message}"
+
+
+class _Context:
+    """What the rules share: the classes, the index and line lookup."""
+
+    def __init__(self, root: Path) -> None:
+        self.root = root
+        self.unreadable: list[Finding] = []
+        classes: list[ModelicaClass] = []
+        for path in library.source_files(root):
+            if path.suffix != ".mo":
+                continue
+            try:
+                classes.extend(scan_source(path.read_text(encoding="utf-8"), path))
+            except LibraryScanError as exc:
+                self.unreadable.append(Finding(path, exc.line or 1, "syntax", exc.problem))
+        self.index = LibraryIndex(classes)
+        self.classes = []
+        for cls in classes:
+            try:
+                self.index.elements(cls.name)
+            except ValueError as exc:  # unbalanced brackets, a string without its end, ...
+                line = cls.path.read_text(encoding="utf-8").count("\n", 0, cls.offset) + 1
+                self.unreadable.append(Finding(cls.path, line, "syntax",
+                                               f"cannot read the declarations of {cls.name}: {exc}"))
+                continue
+            self.classes.append(cls)
+
+    def at(self, cls: ModelicaClass, offset: int | None = None) -> tuple[Path, int]:
+        """(file, line) of an offset in a class's file (its header when None)."""
+        el = self.index.elements(cls.name)
+        return cls.path, el.line(cls.offset if offset is None else offset)
+
+    def finding(self, cls: ModelicaClass, offset: int | None, rule: str, message: str) -> Finding:
+        path, line = self.at(cls, offset)
+        return Finding(path, line, rule, message)
+
+
+# --- documentation -------------------------------------------------------------------------
+
+
+def rule_documentation(ctx: _Context) -> Iterable[Finding]:
+    for cls in ctx.classes:
+        if cls.protected:
+            continue
+        if not cls.description.strip():
+            yield ctx.finding(cls, None, "documentation", f"class {cls.name} has no description string")
+        if cls.short and cls.kind == "type":
+            continue
+        if not re.search(r"\bDocumentation\s*\(\s*info\s*=", cls.annotation_text()):
+            yield ctx.finding(cls, None, "documentation", f"class {cls.name} has no Documentation(info=...)")
+
+
+# --- units -----------------------------------------------------------------------------------
+
+
+def _has_unit(comp: Component) -> bool:
+    return comp.modifier("unit") is not None
+
+
+def rule_unit(ctx: _Context) -> Iterable[Finding]:
+    for cls in ctx.classes:
+        if cls.short or (cls.kind == "block" and cls.name.startswith(GENERIC_SIGNAL_PACKAGE)):
+            continue
+        for comp in ctx.index.elements(cls.name).components:
+            if "constant" in comp.prefixes or (cls.kind == "function" and comp.prefixes & {"input", "output"}):
+                continue
+            full = ctx.index.resolve(comp.type_name, cls.name)
+            is_real = comp.type_name == "Real" or ctx.index.is_real_connector(full)
+            if is_real and not _has_unit(comp):
+                what = "parameter" if "parameter" in comp.prefixes else "variable"
+                yield ctx.finding(cls, comp.offset, "unit",
+                                  f"Real {what} {cls.short_name}.{comp.name} has no unit: use a type from "
+                                  f"OmniWheels.Units or give unit=... (unit=\"1\" if dimensionless)")
+
+
+# --- placements and lines ----------------------------------------------------------------------
+
+
+def rule_placement(ctx: _Context) -> Iterable[Finding]:
+    for cls in ctx.classes:
+        if cls.short or cls.kind not in ("model", "block"):
+            continue
+        el = ctx.index.elements(cls.name)
+        for comp in el.components:
+            full = ctx.index.resolve(comp.type_name, cls.name)
+            kind = ctx.index.kind(full)
+            if kind not in ("model", "block", "connector"):
+                continue
+            if comp.annotation is None or not re.search(r"\bPlacement\s*\(", mask(comp.annotation)):
+                yield ctx.finding(cls, comp.offset, "placement",
+                                  f"component {cls.short_name}.{comp.name} has no Placement annotation")
+        for conn in el.connects:
+            if conn.annotation is None or not re.search(r"\bLine\s*\(", mask(conn.annotation)):
+                yield ctx.finding(cls, conn.offset, "placement",
+                                  f"connect({conn.a}, {conn.b}) in {cls.short_name} has no Line annotation")
+
+
+# --- experiments -------------------------------------------------------------------------------
+
+
+def experiment_keys(annotation: str | None) -> set[str] | None:
+    """The argument names of the ``experiment(...)`` of an annotation text (None: no experiment)."""
+    if annotation is None:
+        return None
+    masked = mask(annotation)
+    m = re.search(r"\bexperiment\s*\(", masked)
+    if m is None:
+        return None
+    close = matching_paren(masked, m.end() - 1)
+    return {part.partition("=")[0].strip() for part in split_top(masked[m.end():close - 1], ",") if "=" in part}
+
+
+def rule_experiment(ctx: _Context) -> Iterable[Finding]:
+    for cls in ctx.classes:
+        if cls.kind not in ("model", "block") or cls.partial:
+            continue
+        el = ctx.index.elements(cls.name)
+        keys = experiment_keys(el.annotation)
+        in_examples = cls.parent.rsplit(".", 1)[-1] == "Examples"
+        if keys is None and not in_examples:
+            continue
+        if keys is None:
+            yield ctx.finding(cls, None, "experiment", f"example {cls.name} has no experiment annotation")
+            continue
+        missing = [k for k in EXPERIMENT_KEYS if k not in keys]
+        if missing:
+            where = el.annotation_offset if el.annotation_offset >= 0 else None
+            yield ctx.finding(cls, where, "experiment",
+                              f"experiment annotation of {cls.name} does not give {', '.join(missing)}")
+
+
+# --- package.order -------------------------------------------------------------------------------
+
+
+def rule_package_order(ctx: _Context) -> Iterable[Finding]:
+    by_file: dict[Path, list[ModelicaClass]] = {}
+    for cls in ctx.classes:
+        by_file.setdefault(cls.path.resolve(), []).append(cls)
+    for package_mo in sorted(ctx.root.rglob("package.mo")):
+        folder = package_mo.parent
+        order_file = folder / "package.order"
+        own = by_file.get(package_mo.resolve(), [])
+        if not own:
+            continue
+        package = own[0]
+        expected: dict[str, tuple[Path, int]] = {}
+        for cls in own[1:]:
+            if cls.parent == package.name:
+                expected[cls.short_name] = ctx.at(cls)
+        for mo in sorted(folder.glob("*.mo")):
+            if mo.name != "package.mo":
+                expected[mo.stem] = (mo, 1)
+        for sub in sorted(folder.iterdir()):
+            if sub.is_dir() and (sub / "package.mo").is_file():
+                expected[sub.name] = (sub / "package.mo", 1)
+        if not order_file.is_file():
+            yield Finding(package_mo, 1, "package-order", f"package {package.name} has no package.order")
+            continue
+        listed: dict[str, int] = {}
+        for n, line in enumerate(order_file.read_text(encoding="utf-8").splitlines(), 1):
+            name = line.strip()
+            if not name:
+                continue
+            if name in listed:
+                yield Finding(order_file, n, "package-order", f"{name} is listed twice (also on line {listed[name]})")
+                continue
+            listed[name] = n
+            if name not in expected:
+                yield Finding(order_file, n, "package-order",
+                              f"{name} is listed but {folder.name} has no such class")
+        for name, (path, line) in expected.items():
+            if name not in listed:
+                yield Finding(path, line, "package-order", f"{name} is not listed in {order_file}")
+
+
+# --- constrainedby -------------------------------------------------------------------------------
+
+
+def rule_constrainedby(ctx: _Context) -> Iterable[Finding]:
+    for cls in ctx.classes:
+        if "replaceable" in cls.prefixes and not re.search(r"\bconstrainedby\b", cls.body):
+            yield ctx.finding(cls, None, "constrainedby",
+                              f"replaceable class {cls.name} has no constrainedby clause")
+        if cls.short:
+            continue
+        for comp in ctx.index.elements(cls.name).components:
+            if "replaceable" in comp.prefixes and comp.constrainedby is None:
+                yield ctx.finding(cls, comp.offset, "constrainedby",
+                                  f"replaceable component {cls.short_name}.{comp.name} has no constrainedby clause")
+
+
+# --- connector balance -------------------------------------------------------------------------
+
+
+def rule_connector_balance(ctx: _Context) -> Iterable[Finding]:
+    by_name = {c.name: c for c in ctx.classes}
+    try:
+        balance = connector_balance(by_name)
+    except ValueError as exc:
+        first = next((c for c in ctx.classes if c.kind == "connector"), ctx.classes[0])
+        yield ctx.finding(first, None, "connector-balance", f"cannot count connector variables: {exc}")
+        return
+    for name, b in balance.items():
+        if not b.balanced:
+            yield ctx.finding(by_name[name], None, "connector-balance",
+                              f"connector {name} is unbalanced: {b.flows} flow and {b.potentials} potential "
+                              f"variables")
+
+
+# --- record parameters: binding and field modifiers ---------------------------------------------
+
+
+@dataclass
+class _RecordSites:
+    bindings: list[tuple[Path, int]] = field(default_factory=list)
+    fields: list[tuple[Path, int]] = field(default_factory=list)
+
+
+class _RecordWalk:
+    """Collects, per record parameter declaration, where it is bound whole and where field by field."""
+
+    def __init__(self, ctx: _Context) -> None:
+        self.ctx = ctx
+        self.sites: dict[tuple[str, str], _RecordSites] = {}
+
+    def is_record_parameter(self, owner: str, comp: Component) -> bool:
+        if self.ctx.index.kind(self.ctx.index.type_of(owner, comp)) != "record":
+            return False
+        return bool(comp.prefixes & {"parameter", "constant"}) or self.ctx.index.kind(owner) == "record"
+
+    def add(self, key: tuple[str, str], binding: bool, where: tuple[Path, int]) -> None:
+        sites = self.sites.setdefault(key, _RecordSites())
+        (sites.bindings if binding else sites.fields).append(where)
+
+    def declarations(self) -> None:
+        for cls in self.ctx.classes:
+            el = self.ctx.index.elements(cls.name)
+            for comp in el.components:
+                if self.is_record_parameter(cls.name, comp):
+                    if comp.binding is not None:
+                        self.add((cls.name, comp.name), True, (cls.path, el.line(comp.offset)))
+                    if comp.modifiers:
+                        self.add((cls.name, comp.name), False, (cls.path, el.line(comp.offset)))
+                self.modifiers(comp.modifiers, self.ctx.index.type_of(cls.name, comp), cls, el)
+            scope = cls.parent if cls.short else cls.name
+            for ext in el.extends:
+                self.modifiers(ext.modifiers, self.ctx.index.resolve(ext.type_name, scope), cls, el)
+
+    def modifiers(self, mods: Iterable[Modifier], target: str | None, cls: ModelicaClass, el: Elements) -> None:
+        """Follow the modifiers written in *cls* that apply to an instance of class *target*."""
+        if target is None:
+            return
+        for mod in mods:
+            owner_cls: str | None = target
+            parts = mod.name.split(".")
+            for part in parts[:-1]:
+                hit = self.ctx.index.find_component(owner_cls, part) if owner_cls else None
+                owner_cls = self.ctx.index.type_of(*hit) if hit else None
+            hit = self.ctx.index.find_component(owner_cls, parts[-1]) if owner_cls else None
+            if hit is None:
+                continue
+            owner, comp = hit
+            comp_type = (self.ctx.index.resolve(mod.type_name, cls.name) if mod.redeclare and mod.type_name
+                         else self.ctx.index.type_of(owner, comp))
+            where = (cls.path, el.line(mod.offset))
+            if self.is_record_parameter(owner, comp):
+                if mod.binding is not None:
+                    self.add((owner, comp.name), True, where)
+                if mod.args:
+                    self.add((owner, comp.name), False, where)
+            if mod.args:
+                self.modifiers(mod.args, comp_type, cls, el)
+
+
+def _places(sites: list[tuple[Path, int]], root: Path) -> str:
+    shown = []
+    for path, line in sorted(set(sites))[:3]:
+        try:
+            rel = path.resolve().relative_to(root.resolve().parent)
+        except ValueError:
+            rel = path
+        shown.append(f"{rel}:{line}")
+    more = f" and {len(set(sites)) - 3} more" if len(set(sites)) > 3 else ""
+    return ", ".join(shown) + more
+
+
+def rule_record_binding(ctx: _Context) -> Iterable[Finding]:
+    walk = _RecordWalk(ctx)
+    walk.declarations()
+    for (owner, name), sites in sorted(walk.sites.items()):
+        if sites.bindings and sites.fields:
+            cls = ctx.index.get(owner)
+            assert cls is not None
+            comp = next(c for c in ctx.index.elements(owner).components if c.name == name)
+            yield ctx.finding(cls, comp.offset, "record-binding",
+                              f"record parameter {cls.short_name}.{name} is bound whole "
+                              f"({_places(sites.bindings, ctx.root)}) and modified field by field "
+                              f"({_places(sites.fields, ctx.root)}): OpenModelica keeps the binding, Rumoca the "
+                              f"field modifiers; give defaults as field modifiers and pass records on field by field")
+
+
+# --- event conditions ------------------------------------------------------------------------------
+
+_RELATION = re.compile(r"<=|>=|<>|==|<|>")
+_LOGIC = re.compile(r"\b(?:and|or)\b")
+_KEYWORDS = frozenset({"and", "or", "not", "true", "false", "if", "then", "else", "elseif", "end", "der", "pre",
+                       "initial", "terminal", "noEvent", "smooth", "sample", "edge", "change"})
+
+
+def _blank_calls(text: str, name: str) -> str:
+    """*text* with every ``name(...)`` call replaced by spaces."""
+    out = text
+    for m in reversed(list(re.finditer(rf"\b{name}\s*\(", text))):
+        close = matching_paren(text, m.end() - 1)
+        out = out[:m.start()] + " " * (close - m.start()) + out[close:]
+    return out
+
+
+def _parameter_names(ctx: _Context, cls: ModelicaClass) -> set[str]:
+    names = {c.name for _, c in ctx.index.components(cls.name) if c.prefixes & {"parameter", "constant"}}
+    names |= set(re.findall(r"\bfor\s+(\w+)\s+in\b", cls.body))
+    return names
+
+
+def _conditions(masked: str, start: int, end: int) -> Iterable[tuple[int, str]]:
+    """(offset, condition) of the if/elseif/when conditions in masked[start:end]."""
+    for m in re.finditer(r"\b(if|elseif|when)\b", masked[start:end]):
+        s = start + m.end()
+        depth = 0
+        for i in range(s, end):
+            c = masked[i]
+            if c in "([{":
+                depth += 1
+            elif c in ")]}":
+                depth -= 1
+                if depth < 0:
+                    break
+            elif depth == 0 and masked.startswith("then", i) and not masked[i - 1].isalnum() \
+                    and not masked[i + 4:i + 5].isalnum():
+                yield start + m.start(), masked[s:i]
+                break
+
+
+def rule_event_condition(ctx: _Context) -> Iterable[Finding]:
+    for cls in ctx.classes:
+        if cls.short or cls.kind in ("function", "package", "record", "type", "connector"):
+            continue
+        el = ctx.index.elements(cls.name)
+        masked = el.source.masked
+        params = _parameter_names(ctx, cls)
+        regions = [(s, e) for _, s, e in el.sections]
+        regions += [(c.offset, c.end) for c in el.components
+                    if c.binding is not None and not c.prefixes & {"parameter", "constant"}]
+        seen: set[int] = set()
+        for s, e in regions:
+            region = _blank_calls(masked[s:e], "noEvent")
+            for offset, cond in _conditions(region, 0, len(region)):
+                if s + offset in seen:
+                    continue
+                seen.add(s + offset)
+                if not _LOGIC.search(cond) or len(_RELATION.findall(cond)) < 2:
+                    continue
+                names = {n.split(".")[0] for n in re.findall(r"\b[A-Za-z_][\w.]*\b(?!\s*\()", cond)}
+                varying = sorted(n for n in names - _KEYWORDS if n not in params and not n[0].isdigit())
+                if varying:
+                    yield ctx.finding(cls, s + offset, "event-condition",
+                                      f"condition '{' '.join(cond.split())}' in {cls.short_name} combines relations "
+                                      f"with and/or on {', '.join(varying)}: nest the ifs so that every relation is "
+                                      f"located on its own")
+
+
+RULES: dict[str, Callable[[_Context], Iterable[Finding]]] = {
+    "documentation": rule_documentation,
+    "unit": rule_unit,
+    "placement": rule_placement,
+    "experiment": rule_experiment,
+    "package-order": rule_package_order,
+    "constrainedby": rule_constrainedby,
+    "connector-balance": rule_connector_balance,
+    "record-binding": rule_record_binding,
+    "event-condition": rule_event_condition,
+}
+
+
+def lint(root: Path | None = None, rules: Iterable[str] | None = None) -> list[Finding]:
+    """Every finding of the chosen rules (all by default) on the library at *root*, sorted by place."""
+    ctx = _Context(Path(root or library.LIBRARY_ROOT))
+    chosen = list(rules) if rules is not None else list(RULES)
+    unknown = [r for r in chosen if r not in RULES]
+    if unknown:
+        raise HarnessError(f"unknown lint rule(s) {', '.join(unknown)}; the rules are {', '.join(RULES)}")
+    found: list[Finding] = list(ctx.unreadable)
+    for name in chosen:
+        found.extend(RULES[name](ctx))
+    return sorted(set(found))
+
+
+def main(root: Path | None = None, rules: Iterable[str] | None = None) -> int:
+    """Print the findings, one per line, and a summary; 1 when there are any, else 0."""
+    found = lint(root, rules)
+    for f in found:
+        print(f)
+    files = len({f.path for f in found})
+    if found:
+        print(f"lint: {len(found)} problem(s) in {files} file(s)")
+        return 1
+    print("lint: no problems")
+    return 0
+
