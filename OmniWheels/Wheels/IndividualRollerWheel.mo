@@ -70,7 +70,8 @@ model IndividualRollerWheel
       sS=rollerData.x2Nom.sS, FS=rollerData.x2Nom.FS),
     each c=rollerData.cx, each d=rollerData.dx, each vNum=rollerData.vNum,
     each name="rollerData.x", each cName="rollerData.cx", each dName="rollerData.dx")
-    "Force of each roller along its axis (tire friction; x tables)";
+    "Force of each roller along its axis (tire friction; x tables)"
+    annotation (Placement(transformation(extent={{-70,10},{-30,50}})));
   OmniWheels.Tires.BaseClasses.DirectionalTireForce rolling[nRollers](
     each FzNom=rollerData.FzNom,
     each atNom(dF0=rollerData.yNom.dF0, sM=rollerData.yNom.sM, FM=rollerData.yNom.FM,
@@ -79,10 +80,12 @@ model IndividualRollerWheel
       sS=rollerData.y2Nom.sS, FS=rollerData.y2Nom.FS),
     each c=rollerData.cy, each d=rollerData.dy, each vNum=rollerData.vNum,
     each name="rollerData.y", each cName="rollerData.cy", each dName="rollerData.dy")
-    "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)";
+    "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)"
+    annotation (Placement(transformation(extent={{30,10},{70,50}})));
 
   OmniWheels.Wheels.BaseClasses.RollerContact contact[nRollers](each cz=rollerData.cz, each dz=rollerData.dz, each R=R)
-    "Normal force of each roller";
+    "Normal force of each roller"
+    annotation (Placement(transformation(extent={{-20,-70},{20,-30}})));
 
 protected
 

@@ -35,9 +35,11 @@ model DirectionalTireForce
     atNom(dF0=atNom.dF0, sM=atNom.sM, FM=atNom.FM, sS=atNom.sS, FS=atNom.FS),
     atTwiceNom(dF0=atTwiceNom.dF0, sM=atTwiceNom.sM, FM=atTwiceNom.FM, sS=atTwiceNom.sS,
       FS=atTwiceNom.FS),
-    name=name) "Curve at the load";
+    name=name) "Curve at the load"
+    annotation (Placement(transformation(extent={{-60,-20},{-20,20}})));
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflection(
-    c=c, d=d, cName=cName, dName=dName) "First-order dynamics";
+    c=c, d=d, cName=cName, dName=dName) "First-order dynamics"
+    annotation (Placement(transformation(extent={{20,-20},{60,20}})));
 
 equation
   assert(vNum > 0, "vNum = " + String(vNum)

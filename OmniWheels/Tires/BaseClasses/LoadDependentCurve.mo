@@ -30,10 +30,12 @@ protected
   // Field by field, as every record of the library is passed on (UsersGuide.ToolNeutralModelica).
   OmniWheels.Tires.BaseClasses.CurveTableCheck checkNom(
     table(dF0=atNom.dF0, sM=atNom.sM, FM=atNom.FM, sS=atNom.sS, FS=atNom.FS),
-    name=name + "Nom") "Checks the table at FzNom";
+    name=name + "Nom") "Checks the table at FzNom"
+    annotation (Placement(transformation(extent={{-60,-80},{-20,-40}})));
   OmniWheels.Tires.BaseClasses.CurveTableCheck checkTwiceNom(
     table(dF0=atTwiceNom.dF0, sM=atTwiceNom.sM, FM=atTwiceNom.FM, sS=atTwiceNom.sS, FS=atTwiceNom.FS),
-    name=name + "2Nom") "Checks the table at 2*FzNom";
+    name=name + "2Nom") "Checks the table at 2*FzNom"
+    annotation (Placement(transformation(extent={{20,-80},{60,-40}})));
 
 equation
   assert(FzNom > 0, "FzNom = " + String(FzNom)

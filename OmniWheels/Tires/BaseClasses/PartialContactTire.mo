@@ -10,7 +10,8 @@ partial model PartialContactTire
   Units.Velocity vSy "Lateral slip velocity of the contact point (= vy)";
 
   OmniWheels.Tires.BaseClasses.VerticalContact contact(
-    c=data.cz, d=data.dz, cName="data.cz", dName="data.dz") "Normal force from penetration";
+    c=data.cz, d=data.dz, cName="data.cz", dName="data.dz") "Normal force from penetration"
+    annotation (Placement(transformation(extent={{-20,-90},{20,-50}})));
 
 equation
   assert(data.R0 > 0, "data.R0 = " + String(data.R0)

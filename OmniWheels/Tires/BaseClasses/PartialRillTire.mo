@@ -12,17 +12,21 @@ partial model PartialRillTire
     atNom(dF0=data.xNom.dF0, sM=data.xNom.sM, FM=data.xNom.FM, sS=data.xNom.sS, FS=data.xNom.FS),
     atTwiceNom(dF0=data.x2Nom.dF0, sM=data.x2Nom.sM, FM=data.x2Nom.FM, sS=data.x2Nom.sS,
       FS=data.x2Nom.FS),
-    name="data.x") "Longitudinal curve at the load";
+    name="data.x") "Longitudinal curve at the load"
+    annotation (Placement(transformation(extent={{-60,30},{-20,70}})));
   OmniWheels.Tires.BaseClasses.LoadDependentCurve curveY(
     FzNom=data.FzNom,
     atNom(dF0=data.yNom.dF0, sM=data.yNom.sM, FM=data.yNom.FM, sS=data.yNom.sS, FS=data.yNom.FS),
     atTwiceNom(dF0=data.y2Nom.dF0, sM=data.y2Nom.sM, FM=data.y2Nom.FM, sS=data.y2Nom.sS,
       FS=data.y2Nom.FS),
-    name="data.y") "Lateral curve at the load";
+    name="data.y") "Lateral curve at the load"
+    annotation (Placement(transformation(extent={{-60,-30},{-20,10}})));
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflectionX(
-    c=data.cx, d=data.dx, cName="data.cx", dName="data.dx") "Longitudinal dynamics, eq. (2)";
+    c=data.cx, d=data.dx, cName="data.cx", dName="data.dx") "Longitudinal dynamics, eq. (2)"
+    annotation (Placement(transformation(extent={{20,30},{60,70}})));
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflectionY(
-    c=data.cy, d=data.dy, cName="data.cy", dName="data.dy") "Lateral dynamics, eq. (2)";
+    c=data.cy, d=data.dy, cName="data.cy", dName="data.dy") "Lateral dynamics, eq. (2)"
+    annotation (Placement(transformation(extent={{20,-30},{60,10}})));
 
 equation
   sx = -vSx/vRef;

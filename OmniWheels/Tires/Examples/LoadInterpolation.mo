@@ -8,8 +8,8 @@ model LoadInterpolation "Figure 5: eq. (3), a tire parameter over the vertical l
     annotation (Dialog(group="Load tables"));
   parameter Real FzRate(unit="N/s") = 3000 "Load rate of the sweep" annotation (Dialog(group="Sweep"));
   Units.Force Fz "Vertical load";
-  Real value "Quadratic load interpolation, eq. (3)";
-  Real valueLinear "Linear load interpolation (used for the slips)";
+  Units.Force value "Quadratic load interpolation, eq. (3)";
+  Units.Force valueLinear "Linear load interpolation (used for the slips)";
 equation
   Fz = FzRate*time;
   value = OmniWheels.Tires.Functions.loadDependency(Fz, FzNom, atNom, atTwiceNom);

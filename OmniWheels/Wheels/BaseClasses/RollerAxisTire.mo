@@ -16,7 +16,8 @@ model RollerAxisTire
     atNom(dF0=data.xNom.dF0, sM=data.xNom.sM, FM=data.xNom.FM, sS=data.xNom.sS, FS=data.xNom.FS),
     atTwiceNom(dF0=data.x2Nom.dF0, sM=data.x2Nom.sM, FM=data.x2Nom.FM, sS=data.x2Nom.sS, FS=data.x2Nom.FS),
     c=data.cx, d=data.dx, vNum=data.vNum, name="data.x", cName="data.cx", dName="data.dx")
-    "Force along the roller axis";
+    "Force along the roller axis"
+    annotation (Placement(transformation(extent={{-20,-10},{20,30}})));
 
 equation
   vSfw = cos(rollerAngle)*vSx + sin(rollerAngle)*vSy;

@@ -38,12 +38,12 @@ partial model PartialWheel
 protected
   final parameter Units.Inertia JSafe = if J > 0 then J else 1
     "J where it is valid: an invalid J is then reported by its assert, not by a singular system";
-  Real cPsi = cos(carrier.angles[1]);
-  Real sPsi = sin(carrier.angles[1]);
-  Real cTheta = cos(carrier.angles[2]);
-  Real sTheta = sin(carrier.angles[2]);
-  Real cPhi = cos(carrier.angles[3]);
-  Real sPhi = sin(carrier.angles[3]);
+  Real cPsi(unit="1") = cos(carrier.angles[1]);
+  Real sPsi(unit="1") = sin(carrier.angles[1]);
+  Real cTheta(unit="1") = cos(carrier.angles[2]);
+  Real sTheta(unit="1") = sin(carrier.angles[2]);
+  Real cPhi(unit="1") = cos(carrier.angles[3]);
+  Real sPhi(unit="1") = sin(carrier.angles[3]);
 
 equation
   assert(R > 0, "R = " + String(R) + " m is invalid: the wheel radius must be > 0");
