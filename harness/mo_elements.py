@@ -21,7 +21,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness.mo_scan import ModelicaClass, mask, matching_paren
+from harness.mo_scan import ModelicaClass, mask, matching_paren, split_spans
 
 __all__ = ["Component", "Connect", "Elements", "Extends", "Modifier", "Source", "elements_of", "source_of"]
 
@@ -157,22 +157,6 @@ def _word_at(m: str, i: int, end: int) -> str:
     return w.group(0) if w else ""
 
 
-def _split(m: str, start: int, end: int, sep: str) -> list[tuple[int, int]]:
-    """Spans of *m*[start:end] split at *sep* outside brackets."""
-    spans, depth, last = [], 0, start
-    for i in range(start, end):
-        c = m[i]
-        if c in "([{":
-            depth += 1
-        elif c in ")]}":
-            depth -= 1
-        elif c == sep and depth == 0:
-            spans.append((last, i))
-            last = i + 1
-    spans.append((last, end))
-    return spans
-
-
 def _strip(m: str, s: int, e: int) -> tuple[int, int]:
     while s < e and m[s].isspace():
         s += 1
@@ -279,7 +263,7 @@ class _Reader:
     def modifiers(self, s: int, e: int) -> tuple[Modifier, ...]:
         """The arguments of a modification whose inner text is *m*[s:e]."""
         out = []
-        for a, b in _split(self.m, s, e, ","):
+        for a, b in split_spans(self.m, s, e, ","):
             a, b = _strip(self.m, a, b)
             if a < b:
                 mod = self.modifier(a, b)
@@ -361,7 +345,7 @@ class _Reader:
         annotation, annotation_offset = None, -1
         section, protected = "elements", False
         start, stop = self.body_start(), self.body_end()
-        for s, e in _split(self.m, start, stop, ";"):
+        for s, e in split_spans(self.m, start, stop, ";"):
             while True:
                 kw = _SECTION.match(self.m, s, e)
                 if kw is None:
@@ -431,7 +415,7 @@ class _Reader:
 
     def connect(self, s: int, open_paren: int, e: int) -> Connect:
         close = matching_paren(self.m, open_paren)
-        parts = _split(self.m, open_paren + 1, close - 1, ",")
+        parts = split_spans(self.m, open_paren + 1, close - 1, ",")
         a = re.sub(r"\s+", "", self.m[parts[0][0]:parts[0][1]])
         b = re.sub(r"\s+", "", self.m[parts[1][0]:parts[1][1]]) if len(parts) > 1 else ""
         annotation, _ = self.annotation(close)
@@ -458,7 +442,7 @@ class _Reader:
         type_dims: tuple[str, ...] = ()
         if i < e and m[i] == "[":
             close = matching_paren(m, i)
-            type_dims = tuple(self.text(a, b) for a, b in _split(m, i + 1, close - 1, ","))
+            type_dims = tuple(self.text(a, b) for a, b in split_spans(m, i + 1, close - 1, ","))
             i = _skip_ws(m, close, e)
         out: list[Component] = []
         constrained: str | None = None
@@ -493,7 +477,7 @@ class _Reader:
             dims = type_dims
             if i < e and m[i] == "[":
                 close = matching_paren(m, i)
-                dims = type_dims + tuple(self.text(a, b) for a, b in _split(m, i + 1, close - 1, ","))
+                dims = type_dims + tuple(self.text(a, b) for a, b in split_spans(m, i + 1, close - 1, ","))
                 i = _skip_ws(m, close, e)
             mods: tuple[Modifier, ...] = ()
             if i < e and m[i] == "(":

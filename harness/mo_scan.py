@@ -288,19 +288,25 @@ def parse_experiment(text: str) -> Experiment | None:
     )
 
 
-def _split_top(text: str, sep: str) -> list[str]:
-    """Split *text* at *sep* characters outside brackets."""
-    parts, depth, last = [], 0, 0
-    for i, c in enumerate(text):
+def split_spans(text: str, start: int, end: int, sep: str) -> list[tuple[int, int]]:
+    """The (start, end) spans of *text*[start:end] split at *sep* characters outside brackets."""
+    spans, depth, last = [], 0, start
+    for i in range(start, end):
+        c = text[i]
         if c in "([{":
             depth += 1
         elif c in ")]}":
             depth -= 1
         elif c == sep and depth == 0:
-            parts.append(text[last:i])
+            spans.append((last, i))
             last = i + 1
-    parts.append(text[last:])
-    return parts
+    spans.append((last, end))
+    return spans
+
+
+def _split_top(text: str, sep: str) -> list[str]:
+    """Split *text* at *sep* characters outside brackets."""
+    return [text[a:b] for a, b in split_spans(text, 0, len(text), sep)]
 
 
 def split_top(text: str, sep: str = ",") -> list[str]:
