@@ -10,7 +10,7 @@ import pytest
 
 from harness import library
 from harness.errors import HarnessError, UnknownModelError
-from harness.mo_scan import Experiment, mask, parse_experiment, scan_source
+from harness.mo_scan import Experiment, parse_experiment, scan_source
 
 KNOWN = {
     "OmniWheels": "package",
@@ -283,20 +283,4 @@ def test_example_has_a_complete_experiment_annotation(cls) -> None:
     assert exp.stop_time > exp.start_time
 
 
-def _untyped_real_parameters(path: Path) -> list[str]:
-    """Declarations ``parameter Real x`` without a unit (dimensionless ones must say unit="1")."""
-    text = mask(path.read_text(encoding="utf-8"))
-    found = []
-    for m in re.finditer(r"\bparameter\s+Real\s+(\w+)\s*(\([^;]*?\))?", text):
-        modifiers = m.group(2) or ""
-        if "unit" not in modifiers:
-            found.append(m.group(1))
-    return found
-
-
-MO_FILES = sorted(library.LIBRARY_ROOT.rglob("*.mo"))
-
-
-@pytest.mark.parametrize("path", MO_FILES, ids=[p.relative_to(library.LIBRARY_ROOT).as_posix() for p in MO_FILES])
-def test_real_parameters_carry_units(path: Path) -> None:
-    assert _untyped_real_parameters(path) == [], "use a type from OmniWheels.Units or give unit=\"1\""
+# Units on every Real parameter and variable: the 'unit' rule of harness.lint (tests/test_lint.py).
