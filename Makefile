@@ -16,6 +16,7 @@ $(VENV)/.installed: requirements.txt
 	touch $@
 
 test: $(VENV)/.installed
+	$(PY) -m harness lint
 	$(PY) -m pytest -ra
 
 demo: $(VENV)/.installed

@@ -16,7 +16,8 @@ Each rule returns :class:`Finding` objects that name the file and line
     the unit of what they are called with or connected to;
 ``placement``
     every component of a model or block whose type is a model, block or
-    connector has a ``Placement``; every ``connect`` has a ``Line``;
+    connector has a ``Placement``; every ``connect`` has a ``Line``; a model
+    built from components has (or inherits) a ``Diagram(coordinateSystem(...))``;
 ``experiment``
     every example (a non-partial model in an ``Examples`` package, or any
     model with an ``experiment`` annotation) gives StartTime, StopTime,
@@ -166,6 +167,13 @@ def rule_placement(ctx: _Context) -> Iterable[Finding]:
             if comp.annotation is None or not re.search(r"\bPlacement\s*\(", mask(comp.annotation)):
                 yield ctx.finding(cls, comp.offset, "placement",
                                   f"component {cls.short_name}.{comp.name} has no Placement annotation")
+        placed = [c for c in el.components
+                  if ctx.index.kind(ctx.index.resolve(c.type_name, cls.name)) in ("model", "block")]
+        if placed and not any(re.search(r"\bDiagram\s*\(\s*coordinateSystem\s*\(",
+                                        mask(ctx.index.elements(n).annotation or ""))
+                              for n in ctx.index.ancestry(cls.name)):
+            yield ctx.finding(cls, None, "placement",
+                              f"{cls.short_name} is built from components but has no Diagram(coordinateSystem(...))")
         for conn in el.connects:
             if conn.annotation is None or not re.search(r"\bLine\s*\(", mask(conn.annotation)):
                 yield ctx.finding(cls, conn.offset, "placement",

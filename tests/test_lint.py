@@ -78,7 +78,7 @@ equation
   connect(a.p, b.p) annotation (Line(points={{-30,0},{30,0}}));
   s = if time > 0.5 then (if time < 0.7 then 1 else 0) else 0;
   annotation (experiment(StartTime=0, StopTime=1, Interval=0.01, Tolerance=1e-6),
-    Documentation(info="<html><p>Run it.</p></html>"));
+    Documentation(info="<html><p>Run it.</p></html>"), Diagram(coordinateSystem(extent={{-100,-100},{100,100}})));
 end Run;
 ''',
 }
@@ -123,6 +123,8 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
     "missing_placement": (_replace("Examples/Run.mo",
                                    "L.Part a annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));",
                                    f"L.Part a; {MARK}"), "placement", "Examples/Run.mo"),
+    "missing_diagram": (_replace("Examples/Run.mo", ", Diagram(coordinateSystem(extent={{-100,-100},{100,100}}))", ""),
+                        "placement", "Examples/Run.mo:2"),
     "stale_package_order": ({"package.order": GOOD["package.order"] + "Gone\n"}, "package-order", "package.order:8"),
     "class_missing_from_package_order": ({"package.order": GOOD["package.order"].replace("UseData\n", "")},
                                          "package-order", "UseData.mo:1"),
@@ -215,3 +217,9 @@ def test_cli_exit_codes_and_format(make_library) -> None:
     unknown = subprocess.run([sys.executable, "-m", "harness", "lint", "--rule", "nonsense"], capture_output=True,
                              text=True, cwd=library.REPO_ROOT)
     assert unknown.returncode == 1 and "unknown lint rule" in unknown.stderr and "Traceback" not in unknown.stderr
+
+
+def test_library_passes_lint() -> None:
+    """The OmniWheels library keeps every rule (make test runs the same check first)."""
+    found = lint.lint()
+    assert found == [], "\n".join(map(str, found))

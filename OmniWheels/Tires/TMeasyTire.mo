@@ -49,7 +49,10 @@ equation
   deflectionX.k = gS/(sHatX*vRef);
   deflectionY.k = gS/(sHatY*vRef);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-150,-100},{150,-130}}, textColor={0,0,0}, textString="R0=%data.R0")}),
+    Documentation(info="<html>
 <p>
 The Rill/TMeasy tire (Hirschberg, Rill, Weinfurter 2007; paper, section
 2.2.1) for flat ground and zero camber: longitudinal and lateral forces from

@@ -7,7 +7,9 @@ class ToolNeutralModelica "Tool-neutral Modelica: two constructs the library avo
 The library promises the same results in OpenModelica, Dymola and on the pip
 route (Rumoca and the harness's FMU export). Two constructs that are legal
 Modelica are read differently by these tools, so the library does not use
-them.
+them, and its check <code>python -m harness lint</code> (run by <code>make
+test</code>) refuses them: rules <code>record-binding</code> and
+<code>event-condition</code>.
 </p>
 
 <h4>1. A record parameter with a whole-record binding that is also modified field by field</h4>

@@ -23,6 +23,9 @@ equation
   F = if h < 0 then -c*h - d*v else 0;
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: der(h) = v, m*der(v) = -m*g + F,"),
+      Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="F = if h < 0 then -c*h - d*v else 0 (equations)")}),
     experiment(StartTime=0, StopTime=2.5, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <h4>Setup</h4>

@@ -18,6 +18,7 @@ equation
     annotation (Line(points={{-10,0},{10,0}}, color={0,0,0}));
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}})),
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <h4>Setup</h4>

@@ -30,6 +30,9 @@ equation
   v - v_lin = v_ref*sinh(F/F_ref);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: m*der(v) = -F, F = d*v_lin,"),
+      Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="v - v_lin = v_ref*sinh(F/F_ref) (a nonlinear block; equations)")}),
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <h4>Setup</h4>

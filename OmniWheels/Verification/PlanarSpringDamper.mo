@@ -41,6 +41,7 @@ equation
     annotation (Line(points={{0,0},{20,0}}, color={95,95,95}));
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}})),
     experiment(StartTime=0, StopTime=3, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <h4>Setup</h4>

@@ -34,6 +34,9 @@ equation
   F = if pen > 0 then (if pen < w then -c*pen else 0) else 0;
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: m*der(v) = F, fence of stiffness c and thickness w at x_w,"),
+      Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="F = -c*pen while 0 < pen < w (nested ifs; equations)")}),
     experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-6),
     Documentation(info="<html>
 <h4>Setup</h4>

@@ -2,6 +2,7 @@ within OmniWheels.Wheels;
 model IndividualRollerWheel
   "Omni/Mecanum wheel of nRollers freely spinning rollers on a driven hub, each with its own contact and tire forces (paper, section 2.3.1)"
   extends OmniWheels.Wheels.Interfaces.PartialOmniWheel;
+  extends OmniWheels.Icons.IndividualRollerWheel;
 
   parameter Integer nRollers(min=3) = 8 "Number of rollers n (>= 3)"
     annotation (Dialog(group="Geometry"));
@@ -199,7 +200,14 @@ equation
   tGround[2] = sum(q[j, 3]*f[j, 1] - q[j, 1]*f[j, 3] for j in 1:nRollers);
   tGround[3] = sum(q[j, 1]*f[j, 2] - q[j, 2]*f[j, 1] for j in 1:nRollers);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-150,-130},{150,-160}}, textColor={0,0,0}, textString="n=%nRollers")}),
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,96},{90,80}}, textColor={64,64,64}, textString="hub, W axes, carrier reactions: equations of PartialWheel"),
+      Text(extent={{-90,72},{90,58}}, textColor={64,64,64}, textString="each an array of nRollers; geometry, slip and roller spin: equations"),
+      Text(extent={{-90,-76},{90,-90}}, textColor={64,64,64}, textString="ground force and moment: sums over the rollers")}),
+    Documentation(info="<html>
 <p>
 The omnidirectional wheel built as the paper builds it in section 2.3.1:
 <code>nRollers</code> rollers, each a small tire that spins freely about its own

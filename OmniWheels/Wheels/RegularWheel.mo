@@ -1,6 +1,7 @@
 within OmniWheels.Wheels;
 model RegularWheel "Regular wheel: a Rill/TMeasy tire on a hub (the baseline)"
   extends OmniWheels.Wheels.Interfaces.PartialWheel;
+  extends OmniWheels.Icons.RegularWheel;
 
   replaceable OmniWheels.Tires.TMeasyTire tire(data(R0=R)) constrainedby
     OmniWheels.Tires.Interfaces.PartialTire "Tire (change its data with tire(data(...)))"
@@ -16,7 +17,13 @@ equation
   // The tire's forces act at the contact point, rD below the wheel centre.
   tGround = cross({0, 0, -tire.rD}, fGround);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-150,-130},{150,-160}}, textColor={0,0,0}, textString="R=%R")}),
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,96},{90,80}}, textColor={64,64,64}, textString="hub, W axes, carrier reactions: equations of PartialWheel"),
+      Text(extent={{-90,-66},{90,-80}}, textColor={64,64,64}, textString="tire inputs vx, vy, vz, h, omega and the ground force: equations")}),
+    Documentation(info="<html>
 <p>
 An ordinary wheel: a tire
 (<a href=\"modelica://OmniWheels.Tires.TMeasyTire\">TMeasyTire</a> by default,

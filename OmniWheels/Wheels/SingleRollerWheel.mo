@@ -2,6 +2,7 @@ within OmniWheels.Wheels;
 model SingleRollerWheel
   "Omni/Mecanum wheel as one tire whose force acts only along the roller axis (paper, section 2.3.2)"
   extends OmniWheels.Wheels.Interfaces.PartialOmniWheel;
+  extends OmniWheels.Icons.SingleRollerWheel;
 
   OmniWheels.Wheels.BaseClasses.RollerAxisTire tire(rollerAngle=rollerAngle, data(R0=R))
     "Tire with force along We_fw only (change its data with tire(data(...)))"
@@ -16,7 +17,13 @@ equation
   fGround = tire.fx*We_x + tire.fy*We_y + {0, 0, tire.fz};
   tGround = cross({0, 0, -tire.rD}, fGround);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-150,-130},{150,-160}}, textColor={0,0,0}, textString="delta=%rollerAngle")}),
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,96},{90,80}}, textColor={64,64,64}, textString="hub, W axes, carrier reactions: equations of PartialWheel"),
+      Text(extent={{-90,-66},{90,-80}}, textColor={64,64,64}, textString="tire inputs and the ground force along We_fw: equations")}),
+    Documentation(info="<html>
 <p>
 The fast, smooth omnidirectional wheel for control design and real time
 (paper, section 2.3.2). The contact is continuous, as if a single roller

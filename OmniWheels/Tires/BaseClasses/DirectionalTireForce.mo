@@ -52,6 +52,9 @@ equation
   F = deflection.F;
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,70},{90,50}}, textColor={64,64,64}, textString="s = -vSlip/(vRoll + vNum); curve at the load Fz; F = c*e + d*der(e)"),
+      Text(extent={{-90,-50},{90,-70}}, textColor={64,64,64}, textString="curve.Fz, deflection.vSlip and deflection.k: equations")}),
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Line(points={{-80,0},{80,0}}, color={0,0,0}, thickness=0.5),
       Polygon(points={{80,0},{55,12},{55,-12},{80,0}}, lineColor={0,0,0},

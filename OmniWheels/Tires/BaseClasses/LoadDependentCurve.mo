@@ -59,6 +59,9 @@ equation
     /OmniWheels.Tires.Functions.loadDependency(FzShape, FzNomSafe, atNom.dF0, atTwiceNom.dF0);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,70},{90,50}}, textColor={64,64,64}, textString="dF0, FM, FS: quadratic in Fz (eq. 3); sM, sS: linear in Fz"),
+      Text(extent={{-90,-10},{90,-30}}, textColor={64,64,64}, textString="table checks (asserts):")}),
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Line(points={{-80,-60},{-40,20},{0,40},{40,30},{80,30}}, color={0,0,0}, thickness=0.5),
       Line(points={{-80,-60},{80,-60}}, color={128,128,128}),

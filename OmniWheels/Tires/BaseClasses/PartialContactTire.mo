@@ -33,7 +33,10 @@ equation
   vSx = vx - rD*omega;
   vSy = vy;
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,-92},{90,-100}}, textColor={64,64,64}, textString="contact: p = R0 - h, rD = R0 - p/3, slip velocities (equations)")}),
+    Documentation(info="<html>
 <p>
 What every Rill-type tire of this library shares, before a force law is
 chosen. From the inputs of

@@ -38,7 +38,10 @@ equation
   fx = deflectionX.F;
   fy = deflectionY.F;
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,92},{90,78}}, textColor={64,64,64}, textString="slips sx, sy; curves at the load fz; dynamics of eq. (2) (equations)")}),
+    Documentation(info="<html>
 <p>
 A Rill tire up to the combination of its two directions. On top of
 <a href=\"modelica://OmniWheels.Tires.BaseClasses.PartialContactTire\">PartialContactTire</a>

@@ -20,6 +20,9 @@ equation
   slope = (F_plus - F_minus)/(2*ds);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: F = steadyStateForce(s, curve) along the slip ramp"),
+      Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="s = sStart + sRate*time (equations)")}),
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <p>

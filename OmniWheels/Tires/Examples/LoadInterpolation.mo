@@ -16,6 +16,9 @@ equation
   valueLinear = OmniWheels.Tires.Functions.linearLoadDependency(Fz, FzNom, atNom, atTwiceNom);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: loadDependency and linearLoadDependency"),
+      Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="along the load ramp Fz = FzRate*time (equations)")}),
     experiment(StartTime=0, StopTime=3, Interval=0.01, Tolerance=1e-6),
     Documentation(info="<html>
 <p>

@@ -66,6 +66,10 @@ equation
   roller.vRoll = tire.rD*abs(tire.omega);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,96},{100,84}}, textColor={64,64,64}, textString="slips sx, sy and load Fz0 prescribed through the tire's inputs vx, vy, vz, h, omega:"),
+      Text(extent={{-100,82},{100,70}}, textColor={64,64,64}, textString="equations, since the spin follows from the tire's rolling radius rD (no connector carries it)"),
+      Text(extent={{30,-30},{90,-44}}, textColor={64,64,64}, textString="roller inputs: equations")}),
     experiment(StartTime=0, StopTime=12, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <p>

@@ -27,7 +27,10 @@ equation
   fx = force.F*cos(rollerAngle);
   fy = force.F*sin(rollerAngle);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,60},{90,44}}, textColor={64,64,64}, textString="slip along We_fw (eq. 6); force along We_fw only (equations)")}),
+    Documentation(info="<html>
 <p>
 The tire of the single-roller wheel (paper, section 2.3.2). On top of
 <a href=\"modelica://OmniWheels.Tires.BaseClasses.PartialContactTire\">PartialContactTire</a>

@@ -19,7 +19,14 @@ equation
   // the same difference with opposite signs, so both switch at one instant.
   fz = if noEvent(min(min(cosBeta - cosBetaPrev, cosBeta - cosBetaNext), p/R)) > 0 then
     noEvent(max(cz*p + dz*pDot, 0)) else 0;
-  annotation (Documentation(info="<html>
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Line(points={{-80,-60},{80,-60}}, color={0,0,0}, thickness=0.5),
+      Ellipse(extent={{-40,60},{40,-20}}, lineColor={0,0,0}, fillColor={200,200,200},
+        fillPattern=FillPattern.Solid),
+      Line(points={{0,-20},{0,-30},{-15,-38},{15,-46},{0,-52},{0,-60}}, color={0,0,0}),
+      Text(extent={{-100,100},{100,70}}, textColor={0,0,255}, textString="%name")}),
+    Documentation(info="<html>
 <p>
 The normal force of one roller of an
 <a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>:

@@ -1,5 +1,6 @@
 within OmniWheels.Wheels.Drives;
 model IdealSpeedDrive "Drives the axle at exactly the commanded speed, whatever torque that takes"
+  extends OmniWheels.Icons.Drive;
 
   parameter Units.Angle phi0 = 0 "Angle of the flange at the start"
     annotation (Dialog(group="Initialization"));
@@ -19,11 +20,7 @@ equation
 
   annotation (
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Rectangle(extent={{-80,40},{60,-40}}, lineColor={0,0,0}, fillColor={175,175,175},
-        fillPattern=FillPattern.Solid),
-      Rectangle(extent={{60,10},{100,-10}}, lineColor={0,0,0}, fillColor={95,95,95},
-        fillPattern=FillPattern.Solid),
-      Text(extent={{-80,20},{60,-20}}, textColor={0,0,0}, textString="w")}),
+      Text(extent={{-80,25},{60,-25}}, textColor={0,0,0}, textString="w")}),
     Documentation(info="<html>
 <p>
 The ideal speed drive of the paper's experiments: the flange turns at exactly

@@ -1,5 +1,6 @@
 within OmniWheels.Wheels.Drives;
 model TorqueDrive "Applies a commanded torque to the axle (or connect any motor model to the axle instead)"
+  extends OmniWheels.Icons.Drive;
 
   OmniWheels.Interfaces.RealInput tauRef(final quantity="Torque", final unit="N.m")
     "Torque driving the flange (positive rolls a wheel forward)"
@@ -12,11 +13,7 @@ equation
 
   annotation (
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Rectangle(extent={{-80,40},{60,-40}}, lineColor={0,0,0}, fillColor={175,175,175},
-        fillPattern=FillPattern.Solid),
-      Rectangle(extent={{60,10},{100,-10}}, lineColor={0,0,0}, fillColor={95,95,95},
-        fillPattern=FillPattern.Solid),
-      Text(extent={{-80,20},{60,-20}}, textColor={0,0,0}, textString="tau")}),
+      Text(extent={{-80,25},{60,-25}}, textColor={0,0,0}, textString="tau")}),
     Documentation(info="<html>
 <p>
 Exerts <code>tauRef</code> on the flange (the MSL's

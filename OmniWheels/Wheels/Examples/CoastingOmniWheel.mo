@@ -17,11 +17,14 @@ model CoastingOmniWheel
   Units.Energy kineticEnergy "Kinetic energy of the mass and the spinning hub";
 
 equation
-  connect(body.carrier, wheel.carrier);
+  connect(body.carrier, wheel.carrier) annotation (Line(points={{0,40},{0,10}}, color={95,95,95}));
   // No drive: the axle is left unconnected, so its torque is zero.
   kineticEnergy = body.m/2*(body.v*body.v) + wheel.J/2*wheel.omega^2;
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,96},{100,84}}, textColor={64,64,64}, textString="mass released at v0 in the direction travelAngle; axle not driven"),
+      Text(extent={{20,-20},{100,-34}}, textColor={64,64,64}, textString="kineticEnergy: equation", horizontalAlignment=TextAlignment.Left)}),
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
 <p>

@@ -10,11 +10,11 @@ model IndividualRollerWheelOnRig "Individual-roller Mecanum wheel on the test ri
     annotation (Dialog(group="Wheel"));
   OmniWheels.Wheels.IndividualRollerWheel wheel(R=R, rollerAngle=rollerAngle,
     nRollers=nRollers, profileRadius=profileRadius) "Wheel under test"
-    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
 
 equation
-  connect(carrier.carrier, wheel.carrier);
-  connect(drive.flange, wheel.axle);
+  connect(carrier.carrier, wheel.carrier) annotation (Line(points={{40,40},{40,10}}, color={95,95,95}));
+  connect(drive.flange, wheel.axle) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
 
   annotation (
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),

@@ -20,14 +20,21 @@ partial model PartialWheelRig
   OmniWheels.Wheels.Sources.PrescribedCarrier carrier(
     velocity={speed*cos(travelAngle), speed*sin(travelAngle)},
     rampTime=rampTime, height=height) "Moves the wheel carrier"
-    annotation (Placement(transformation(extent={{-10,40},{10,60}})));
+    annotation (Placement(transformation(extent={{30,40},{50,60}})));
+  OmniWheels.Blocks.Sources.Ramp speedRamp(height=spin, duration=rampTime)
+    "Axle speed command: from 0 to spin within rampTime"
+    annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
   OmniWheels.Wheels.Drives.IdealSpeedDrive drive "Drives the axle"
-    annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
 
 equation
-  drive.wRef = spin*(if time < rampTime then time/rampTime else 1);
+  connect(speedRamp.y, drive.wRef) annotation (Line(points={{-29,0},{-14,0}}, color={0,0,127}));
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,96},{100,84}}, textColor={64,64,64}, textString="carrier: from rest to speed within rampTime, in the direction travelAngle; height fixed"),
+      Text(extent={{-60,-30},{20,-44}}, textColor={64,64,64}, textString="axle: speedRamp -> ideal speed drive")}),
+    Documentation(info="<html>
 <p>
 The common part of the wheel rigs: the carrier of the wheel (its centre at
 <code>height</code>, yaw 0, so the wheel's forward axis is world x) moves in

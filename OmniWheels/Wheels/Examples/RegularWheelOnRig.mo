@@ -3,11 +3,11 @@ model RegularWheelOnRig "Regular wheel on the test rig"
   extends OmniWheels.Wheels.Examples.PartialWheelRig;
 
   OmniWheels.Wheels.RegularWheel wheel(R=R) "Wheel under test"
-    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
 
 equation
-  connect(carrier.carrier, wheel.carrier);
-  connect(drive.flange, wheel.axle);
+  connect(carrier.carrier, wheel.carrier) annotation (Line(points={{40,40},{40,10}}, color={95,95,95}));
+  connect(drive.flange, wheel.axle) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
 
   annotation (
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),

@@ -5,11 +5,11 @@ model SingleRollerWheelOnRig "Single-roller Mecanum wheel on the test rig"
   parameter Units.Angle rollerAngle = 0.78539816339744830962 "Roller angle delta"
     annotation (Dialog(group="Wheel"));
   OmniWheels.Wheels.SingleRollerWheel wheel(R=R, rollerAngle=rollerAngle) "Wheel under test"
-    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
 
 equation
-  connect(carrier.carrier, wheel.carrier);
-  connect(drive.flange, wheel.axle);
+  connect(carrier.carrier, wheel.carrier) annotation (Line(points={{40,40},{40,10}}, color={95,95,95}));
+  connect(drive.flange, wheel.axle) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
 
   annotation (
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),

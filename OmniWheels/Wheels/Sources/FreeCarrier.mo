@@ -25,7 +25,8 @@ equation
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Rectangle(extent={{-80,60},{80,-60}}, lineColor={0,0,0}, fillColor={255,213,170},
         fillPattern=FillPattern.Solid),
-      Text(extent={{-80,30},{80,-30}}, textColor={0,0,0}, textString="m")}),
+      Text(extent={{-80,30},{80,-30}}, textColor={0,0,0}, textString="m=%m"),
+      Text(extent={{-150,100},{150,70}}, textColor={0,0,255}, textString="%name")}),
     Documentation(info="<html>
 <p>
 A mass <code>m</code> that moves freely in the ground plane and carries a wheel

@@ -34,7 +34,9 @@ equation
         fillPattern=FillPattern.Solid),
       Line(points={{-60,0},{50,0}}, color={0,0,0}, thickness=0.5),
       Polygon(points={{50,10},{70,0},{50,-10},{50,10}}, lineColor={0,0,0}, fillColor={0,0,0},
-        fillPattern=FillPattern.Solid)}),
+        fillPattern=FillPattern.Solid),
+      Text(extent={{-150,100},{150,70}}, textColor={0,0,255}, textString="%name"),
+      Text(extent={{-80,-20},{80,-50}}, textColor={0,0,0}, textString="h=%height")}),
     Documentation(info="<html>
 <p>
 Prescribes the motion of a wheel carrier: constant height and yaw, and a
