@@ -1,4 +1,4 @@
-"""Command line: ``python -m harness list|build|simulate|check|lint|demo``.
+"""Command line: ``python -m harness list|build|simulate|check|lint|draw|demo``.
 
 Every harness error is printed as one message naming the model and the
 problem (with the compiler's diagnostics where there are some) and gives exit
@@ -105,6 +105,16 @@ def cmd_lint(args: argparse.Namespace) -> int:
     return lint.main(args.root, args.rule or None)
 
 
+def cmd_draw(args: argparse.Namespace) -> int:
+    from harness.draw import write
+
+    layers = ("icon", "diagram") if args.layer == "both" else (args.layer,)
+    for model in args.models:
+        for path in write(model, Path(args.out), layers, root=args.root):
+            print(path)
+    return 0
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from harness.report import run_demo
 
@@ -141,6 +151,12 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--root", type=Path, default=None, help="library folder (default: the OmniWheels library)")
     s.add_argument("--rule", action="append", default=[], help="run only this rule (repeatable)")
     s.set_defaults(run=cmd_lint)
+    s = sub.add_parser("draw", help="render a class's icon and diagram to SVG from its graphical annotations")
+    s.add_argument("models", nargs="+", metavar="MODEL")
+    s.add_argument("--layer", choices=["icon", "diagram", "both"], default="both")
+    s.add_argument("--out", default="build/draw", help="folder for <MODEL>.<layer>.svg (default build/draw)")
+    s.add_argument("--root", type=Path, default=None, help="library folder (default: the OmniWheels library)")
+    s.set_defaults(run=cmd_draw)
     s = sub.add_parser("demo", help="build the example FMUs, simulate, write plots and a report")
     s.add_argument("models", nargs="*")
     s.add_argument("--out", default="build/demo")

@@ -63,6 +63,21 @@ class LibraryIndex:
         visit(name)
         return seen
 
+    def drawing_order(self, name: str) -> list[str]:
+        """The class and its bases in the order their graphics are drawn: every base before the
+        class that extends it, bases in the order of the extends clauses (post-order)."""
+        order: list[str] = []
+
+        def visit(n: str, path: tuple[str, ...]) -> None:
+            if n in order or n in path or n not in self.classes:
+                return
+            for b in self.bases(n):
+                visit(b, (*path, n))
+            order.append(n)
+
+        visit(name, ())
+        return order
+
     def components(self, name: str) -> Iterator[tuple[str, Component]]:
         """(declaring class, component) for every component of the class, inherited ones included."""
         for owner in self.ancestry(name):
