@@ -12,6 +12,7 @@ not a failure. Written into the output directory:
 
 - ``report.md``: a table per part, one row per model, then the details per signal;
 - ``<model>.png``: values and errors of the compared signals (:mod:`harness.plots`);
+- ``<model>.diagram.svg``: the model's diagram (:mod:`harness.draw`), shown beside the plot;
 - ``results/<model>.<route>.csv``: every route's result (MSL CSV layout).
 
 A :class:`~harness.errors.HarnessError` on one model (or one route) is written
@@ -106,6 +107,7 @@ class ModelReport:
     notes: list[str] = field(default_factory=list)
     model_time: float | None = None
     plot: Path | None = None
+    diagram: Path | None = None
 
     @property
     def ok(self) -> bool:
@@ -296,6 +298,16 @@ def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: BuildIn
         rep.failures.append(f"plot: {exc}")
 
 
+def _draw(rep: ModelReport, out_dir: Path) -> None:
+    """Write the model's diagram to ``<out_dir>/<model>.diagram.svg``; a drawing error goes into the report."""
+    from harness.draw import write
+
+    try:
+        rep.diagram = write(rep.model, out_dir, ("diagram",))[0]
+    except HarnessError as exc:
+        rep.failures.append(f"diagram: {exc}")
+
+
 def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
     """Verification model: build, simulate, compare with the oracle, write CSV and PNG."""
     from harness import simulate
@@ -335,6 +347,7 @@ def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> Mod
                     rep.failures.append(failure)
     _compare_both_routes(rep, list(oracle(np.zeros(1))) if oracle is not None else None)
     _plot(rep, out_dir, signals, info, model, reference=oracle, reference_label="oracle", dense_time=dense)
+    _draw(rep, out_dir)
     return rep
 
 
@@ -369,6 +382,7 @@ def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelRep
     if "native" not in rep.results and rep.notes:
         title += "\n(fmu route only; native route not run)"
     _plot(rep, out_dir, signals, info, title)
+    _draw(rep, out_dir)
     return rep
 
 
@@ -479,8 +493,12 @@ def _example_table(reports: list[ModelReport], tolerance: float | None) -> list[
 def _details(r: ModelReport) -> list[str]:
     """The section of one model: plot, errors per signal, events, result files, notes, failures."""
     lines = [f"### {r.model}", ""]
-    if r.plot is not None:
-        lines += [f"![{_short(r.model)}]({r.plot.name})", ""]
+    if r.diagram is not None and r.plot is not None:
+        lines += ["| diagram | signals |", "|:---:|:---:|",
+                  f"| ![diagram of {_short(r.model)}]({r.diagram.name}) | ![{_short(r.model)}]({r.plot.name}) |", ""]
+    elif r.plot is not None or r.diagram is not None:
+        shown = r.plot if r.plot is not None else r.diagram
+        lines += [f"![{_short(r.model)}]({shown.name})", ""]  # type: ignore[union-attr]
     if r.vs_oracle or r.vs_routes:
         lines += ["| signal | comparison | max abs error | max rel error | at t [s] |",
                   "|---|---|---:|---:|---:|"]

@@ -7,6 +7,7 @@ while a failure of the FMU route still fails the demo.
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
@@ -40,6 +41,9 @@ def test_demo_writes_plots_results_and_report(demo: Path) -> None:
         png = demo / f"{model}.png"
         assert png.stat().st_size > 10_000
         assert f"]({png.name})" in text
+        diagram = demo / f"{model}.diagram.svg"
+        assert ET.parse(diagram).getroot().get("data-model") == model
+        assert f"]({diagram.name}) | ![" in text  # beside the plot
         assert (demo / "results" / f"{model}.fmu.csv").exists()
         assert _table_row(text, model).endswith("| ok |")
     assert (demo / "results" / f"{VERIFICATION}.native.csv").exists()
