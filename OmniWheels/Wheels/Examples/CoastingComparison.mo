@@ -15,8 +15,8 @@ model CoastingComparison
 
   annotation (
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Text(extent={{-80,30},{0,16}}, textColor={64,64,64}, textString="single-roller wheel"),
-      Text(extent={{0,30},{80,16}}, textColor={64,64,64}, textString="individual-roller wheel, 8 rollers"),
+      Text(extent={{-85,30},{-5,16}}, textColor={64,64,64}, textString="single-roller wheel"),
+      Text(extent={{5,30},{85,16}}, textColor={64,64,64}, textString="individual-roller wheel"),
       Text(extent={{-100,-30},{100,-44}}, textColor={64,64,64}, textString="the same rig twice; one has its wheel redeclared")}),
     experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
     Documentation(info="<html>
