@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import bisect
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from harness.mo_scan import ModelicaClass, mask, matching_paren, split_spans
@@ -459,17 +459,10 @@ class _Reader:
                     i = _skip_ws(m, matching_paren(m, i), e)
                 desc, i = self.string(i)
                 annotation, i = self.annotation(i)
-                if out and (desc or annotation is not None):
+                if out:  # the clause's comment describes the (last) component
                     last = out[-1]
-                    out[-1] = Component(last.name, last.type_name, last.prefixes, last.dims, last.modifiers,
-                                        last.binding, desc or last.description,
-                                        annotation if annotation is not None else last.annotation,
-                                        constrained, last.offset, last.protected, last.conditional, e)
-                elif out:
-                    last = out[-1]
-                    out[-1] = Component(last.name, last.type_name, last.prefixes, last.dims, last.modifiers,
-                                        last.binding, last.description, last.annotation, constrained,
-                                        last.offset, last.protected, last.conditional, e)
+                    out[-1] = replace(last, description=desc or last.description, constrainedby=constrained,
+                                      annotation=annotation if annotation is not None else last.annotation, end=e)
                 i = _skip_ws(m, i, e)
                 continue
             name, offset = c.group(0), c.start()
