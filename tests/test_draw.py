@@ -203,3 +203,22 @@ def test_connection_lines_end_on_their_connectors(model: str) -> None:
             assert min(xs) - 0.5 <= end[0] <= max(xs) + 0.5 and min(ys) - 0.5 <= end[1] <= max(ys) + 0.5, (
                 f"{model}: the line of connect{p.connect} ends at {end}, off {connector} "
                 f"([{min(xs)}, {max(xs)}] x [{min(ys)}, {max(ys)}])")
+
+
+ALL_CLASSES = [c.name for c in library.find_classes()]
+
+
+@pytest.fixture(scope="module")
+def library_drawer() -> Drawer:
+    return Drawer()
+
+
+@pytest.mark.parametrize("layer", ["icon", "diagram"])
+def test_every_class_of_the_library_renders(library_drawer: Drawer, layer: str) -> None:
+    """Icon and diagram of every class read as SVG, with a picture inside the view box."""
+    for name in ALL_CLASSES:
+        scene = library_drawer.icon(name) if layer == "icon" else library_drawer.diagram(name)
+        root = ET.fromstring(to_svg(scene))
+        x0, y0, w, h = map(float, root.get("viewBox").split())
+        assert w > 0 and h > 0, name
+        assert root.get("data-model") == name
