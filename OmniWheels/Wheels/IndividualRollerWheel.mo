@@ -2,6 +2,7 @@ within OmniWheels.Wheels;
 model IndividualRollerWheel
   "Omni/Mecanum wheel of nRollers freely spinning rollers on a driven hub, each with its own contact and tire forces (paper, section 2.3.1)"
   extends OmniWheels.Wheels.Interfaces.PartialOmniWheel;
+  extends OmniWheels.Icons.IndividualRollerWheel;
 
   parameter Units.Length R0 = 0.75*R
     "Spoke length: distance from the wheel centre to each roller axis (0 < R0 < R); roller radius at its middle R - R0"
@@ -68,7 +69,8 @@ model IndividualRollerWheel
       sS=rollerData.x2Nom.sS, FS=rollerData.x2Nom.FS),
     each c=rollerData.cx, each d=rollerData.dx, each vNum=rollerData.vNum,
     each name="rollerData.x", each cName="rollerData.cx", each dName="rollerData.dx")
-    "Force of each roller along its axis (tire friction; x tables)";
+    "Force of each roller along its axis (tire friction; x tables)"
+    annotation (Placement(transformation(extent={{-70,10},{-30,50}})));
   OmniWheels.Tires.BaseClasses.DirectionalTireForce rolling[nRollers](
     each FzNom=rollerData.FzNom,
     each atNom(dF0=rollerData.yNom.dF0, sM=rollerData.yNom.sM, FM=rollerData.yNom.FM,
@@ -77,10 +79,12 @@ model IndividualRollerWheel
       sS=rollerData.y2Nom.sS, FS=rollerData.y2Nom.FS),
     each c=rollerData.cy, each d=rollerData.dy, each vNum=rollerData.vNum,
     each name="rollerData.y", each cName="rollerData.cy", each dName="rollerData.dy")
-    "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)";
+    "Force of each roller along its rolling direction (resisted by its spin dynamics only; y tables)"
+    annotation (Placement(transformation(extent={{30,10},{70,50}})));
 
   OmniWheels.Wheels.BaseClasses.RollerContact contact[nRollers](each cz=cz, each dz=dz, each R=R)
-    "Normal force of each roller";
+    "Normal force of each roller"
+    annotation (Placement(transformation(extent={{-20,-70},{20,-30}})));
 
 protected
 
@@ -190,7 +194,14 @@ equation
   tGround[2] = sum(q[j, 3]*f[j, 1] - q[j, 1]*f[j, 3] for j in 1:nRollers);
   tGround[3] = sum(q[j, 1]*f[j, 2] - q[j, 2]*f[j, 1] for j in 1:nRollers);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-150,-130},{150,-160}}, textColor={0,0,0}, textString="n=%nRollers")}),
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,96},{90,80}}, textColor={64,64,64}, textString="hub, W axes, carrier reactions: equations of PartialWheel"),
+      Text(extent={{-90,72},{90,58}}, textColor={64,64,64}, textString="each an array of nRollers; geometry, slip and roller spin: equations"),
+      Text(extent={{-90,-76},{90,-90}}, textColor={64,64,64}, textString="ground force and moment: sums over the rollers")}),
+    Documentation(info="<html>
 <p>
 The omnidirectional wheel built as the paper builds it in section 2.3.1:
 <code>nRollers</code> rollers, each a small tire that spins freely about its own

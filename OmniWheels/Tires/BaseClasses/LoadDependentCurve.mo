@@ -27,10 +27,15 @@ protected
   Units.Force FzPos "Load, not negative";
   Units.Force FzShape "Load at which the shape ratio sRef is evaluated";
 
-  OmniWheels.Tires.BaseClasses.CurveTableCheck checkNom(table=atNom, name=name + "Nom")
-    "Checks the table at FzNom";
-  OmniWheels.Tires.BaseClasses.CurveTableCheck checkTwiceNom(table=atTwiceNom, name=name + "2Nom")
-    "Checks the table at 2*FzNom";
+  // Field by field, as every record of the library is passed on (UsersGuide.ToolNeutralModelica).
+  OmniWheels.Tires.BaseClasses.CurveTableCheck checkNom(
+    table(dF0=atNom.dF0, sM=atNom.sM, FM=atNom.FM, sS=atNom.sS, FS=atNom.FS),
+    name=name + "Nom") "Checks the table at FzNom"
+    annotation (Placement(transformation(extent={{-60,-80},{-20,-40}})));
+  OmniWheels.Tires.BaseClasses.CurveTableCheck checkTwiceNom(
+    table(dF0=atTwiceNom.dF0, sM=atTwiceNom.sM, FM=atTwiceNom.FM, sS=atTwiceNom.sS, FS=atTwiceNom.FS),
+    name=name + "2Nom") "Checks the table at 2*FzNom"
+    annotation (Placement(transformation(extent={{20,-80},{60,-40}})));
 
 equation
   assert(FzNom > 0, "FzNom = " + String(FzNom)
@@ -54,6 +59,9 @@ equation
     /OmniWheels.Tires.Functions.loadDependency(FzShape, FzNomSafe, atNom.dF0, atTwiceNom.dF0);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,70},{90,50}}, textColor={64,64,64}, textString="dF0, FM, FS: quadratic in Fz (eq. 3); sM, sS: linear in Fz"),
+      Text(extent={{-90,-10},{90,-30}}, textColor={64,64,64}, textString="table checks (asserts):")}),
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Line(points={{-80,-60},{-40,20},{0,40},{40,30},{80,30}}, color={0,0,0}, thickness=0.5),
       Line(points={{-80,-60},{80,-60}}, color={128,128,128}),

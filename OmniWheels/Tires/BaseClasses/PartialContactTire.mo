@@ -10,7 +10,8 @@ partial model PartialContactTire
   Units.Velocity vSy "Lateral slip velocity of the contact point (= vy)";
 
   OmniWheels.Tires.BaseClasses.VerticalContact contact(
-    c=data.cz, d=data.dz, cName="data.cz", dName="data.dz") "Normal force from penetration";
+    c=data.cz, d=data.dz, cName="data.cz", dName="data.dz") "Normal force from penetration"
+    annotation (Placement(transformation(extent={{-20,-90},{20,-50}})));
 
 equation
   assert(data.R0 > 0, "data.R0 = " + String(data.R0)
@@ -32,7 +33,10 @@ equation
   vSx = vx - rD*omega;
   vSy = vy;
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,-92},{90,-100}}, textColor={64,64,64}, textString="contact: p = R0 - h, rD = R0 - p/3, slip velocities (equations)")}),
+    Documentation(info="<html>
 <p>
 What every Rill-type tire of this library shares, before a force law is
 chosen. From the inputs of

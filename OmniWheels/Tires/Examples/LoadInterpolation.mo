@@ -8,14 +8,17 @@ model LoadInterpolation "Figure 5: eq. (3), a tire parameter over the vertical l
     annotation (Dialog(group="Load tables"));
   parameter Real FzRate(unit="N/s") = 3000 "Load rate of the sweep" annotation (Dialog(group="Sweep"));
   Units.Force Fz "Vertical load";
-  Real value "Quadratic load interpolation, eq. (3)";
-  Real valueLinear "Linear load interpolation (used for the slips)";
+  Units.Force value "Quadratic load interpolation, eq. (3)";
+  Units.Force valueLinear "Linear load interpolation (used for the slips)";
 equation
   Fz = FzRate*time;
   value = OmniWheels.Tires.Functions.loadDependency(Fz, FzNom, atNom, atTwiceNom);
   valueLinear = OmniWheels.Tires.Functions.linearLoadDependency(Fz, FzNom, atNom, atTwiceNom);
 
   annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: loadDependency and linearLoadDependency"),
+      Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="along the load ramp Fz = FzRate*time (equations)")}),
     experiment(StartTime=0, StopTime=3, Interval=0.01, Tolerance=1e-6),
     Documentation(info="<html>
 <p>

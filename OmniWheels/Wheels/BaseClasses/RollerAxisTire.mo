@@ -10,13 +10,14 @@ model RollerAxisTire
   Units.Velocity vSfw "Slip velocity of the contact point along the roller axis We_fw (eq. 6)";
 
   // The tables are passed field by field: Rumoca loses changes to a record
-  // passed on whole (see the Tires package documentation).
+  // passed on whole (UsersGuide.ToolNeutralModelica).
   OmniWheels.Tires.BaseClasses.DirectionalTireForce force(
     FzNom=data.FzNom,
     atNom(dF0=data.xNom.dF0, sM=data.xNom.sM, FM=data.xNom.FM, sS=data.xNom.sS, FS=data.xNom.FS),
     atTwiceNom(dF0=data.x2Nom.dF0, sM=data.x2Nom.sM, FM=data.x2Nom.FM, sS=data.x2Nom.sS, FS=data.x2Nom.FS),
     c=data.cx, d=data.dx, vNum=data.vNum, name="data.x", cName="data.cx", dName="data.dx")
-    "Force along the roller axis";
+    "Force along the roller axis"
+    annotation (Placement(transformation(extent={{-20,-10},{20,30}})));
 
 equation
   vSfw = cos(rollerAngle)*vSx + sin(rollerAngle)*vSy;
@@ -26,7 +27,10 @@ equation
   fx = force.F*cos(rollerAngle);
   fy = force.F*sin(rollerAngle);
 
-  annotation (Documentation(info="<html>
+  annotation (
+    Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
+      Text(extent={{-90,60},{90,44}}, textColor={64,64,64}, textString="slip along We_fw (eq. 6); force along We_fw only (equations)")}),
+    Documentation(info="<html>
 <p>
 The tire of the single-roller wheel (paper, section 2.3.2). On top of
 <a href=\"modelica://OmniWheels.Tires.BaseClasses.PartialContactTire\">PartialContactTire</a>

@@ -34,13 +34,8 @@ equation
 
   annotation (
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Rectangle(extent={{-80,40},{60,-40}}, lineColor={0,0,0}, fillColor={175,175,175},
-        fillPattern=FillPattern.Solid),
-      Rectangle(extent={{60,10},{100,-10}}, lineColor={0,0,0}, fillColor={95,95,95},
-        fillPattern=FillPattern.Solid),
-      Text(extent={{-80,30},{60,0}}, textColor={0,0,0}, textString="PI"),
-      Text(extent={{-80,-2},{60,-32}}, textColor={0,0,0}, textString="%tauMax N.m"),
-      Text(extent={{-150,90},{150,50}}, textColor={0,0,255}, textString="%name")}),
+      Text(extent={{-80,32},{60,2}}, textColor={0,0,0}, textString="PI"),
+      Text(extent={{-80,-2},{60,-32}}, textColor={0,0,0}, textString="%tauMax N.m")}),
     Documentation(info="<html>
 <p>
 A drive as a real wheel has it: a motor whose torque is limited to

@@ -1,6 +1,7 @@
 within OmniWheels.Wheels.Interfaces;
 partial model PartialSpeedDrive
   "Drive that makes an axle follow a commanded angular velocity: speed command in, rotational flange out"
+  extends OmniWheels.Icons.Drive;
 
   OmniWheels.Interfaces.RealInput wRef(final quantity="AngularVelocity", final unit="rad/s")
     "Commanded angular velocity of the flange"
