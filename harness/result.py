@@ -161,14 +161,20 @@ def compare(
     reference: Result,
     signals: Iterable[str] | None = None,
     tol: float = 2e-3,
+    magnitude_floor: float = 0.0,
 ) -> list[str]:
     """Check *result* against *reference* inside a tube; return failure messages.
 
     *signals* defaults to all signals of the reference. For each signal the
     tube around the reference has half-width ``tol*(t_max - t_min)`` in time
-    and ``tol*max(y_max - y_min, 0.001)`` in value; the result is
+    and ``tol*max(y_max - y_min, 0.001)`` in value (csv-compare); the result is
     interpolated onto the reference time grid and every point must lie in
     the tube. An empty list means the result passes.
+
+    *magnitude_floor* > 0 also floors the value half-width at
+    ``tol*magnitude_floor*max|y|``: for comparing two routes, where a signal
+    that hardly varies (a wheel load of 147 N constant to 1e-7 N) would
+    otherwise be held to the absolute floor of 0.001 and fail on solver noise.
     """
     names = list(reference.names if signals is None else signals)
     failures: list[str] = []
@@ -197,7 +203,7 @@ def compare(
         if not np.all(np.isfinite(y)):
             failures.append(f"{name}: the result is not finite")
             continue
-        dv = tol * max(float(np.max(y_ref) - np.min(y_ref)), 0.001)
+        dv = tol * max(float(np.max(y_ref) - np.min(y_ref)), 0.001, magnitude_floor * float(np.max(np.abs(y_ref))))
         wmin, wmax = _window_extrema(y_ref, lo, hi)
         excess = np.maximum(y - (wmax + dv), (wmin - dv) - y)
         bad = np.flatnonzero(excess > 0)

@@ -19,6 +19,9 @@ from harness.simulate import EventLog, simulate_model
 
 EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name]
 TUBE = 1e-4
+# The value tube is floored at 1e-3 of each signal's magnitude (times TUBE): a wheel load
+# constant to 1e-7 N of 147 N is otherwise held to 1e-7 N, below the solvers' noise.
+MAGNITUDE_FLOOR = 1e-3
 # Both solvers run far tighter than the examples' 1e-6, so that the comparison measures
 # the routes and not their step sequences: at 1e-8 the ME route (fmpy's loop) was seen
 # 0.08% off in the drive torque 9 ms after the first roller hand-over, where the cs route
@@ -39,7 +42,7 @@ def test_cs_route_matches_the_me_route(model: str) -> None:
     # Calculated parameters are declared as such in the compiled FMUs (CasADi's FMU calls them outputs):
     # every signal of the cs route must be on the ME route.
     assert set(cs.names) <= set(me.names), sorted(set(cs.names) - set(me.names))[:10]
-    failures = compare(me, cs, tol=TUBE)
+    failures = compare(me, cs, tol=TUBE, magnitude_floor=MAGNITUDE_FLOOR)
     assert not failures, f"{model}: cs and ME routes differ:\n" + "\n".join(failures[:10])
     assert len(cs_events.times) == len(me_events.times), (cs_events.times, me_events.times)
     np.testing.assert_allclose(cs_events.times, me_events.times, atol=EVENT_TIME, rtol=0)
