@@ -219,6 +219,7 @@ def simulate_model_cs(
     events: EventLog | None = None,
     outputs: list[str] | None = None,
     version: str = "3.0",
+    modifiers: Mapping[str, float] | None = None,
 ) -> Result:
     """Build (or reuse) the compiled FMUs of ``model`` and run one; defaults from its experiment annotation."""
     from harness import native
@@ -229,6 +230,6 @@ def simulate_model_cs(
             start_time, stop_time, interval, tolerance)
     except ValueError as exc:
         raise SimulationError(model, ROUTE, str(exc)) from None
-    info = build_compiled(model, library_file=library_file)
+    info = build_compiled(model, library_file=library_file, modifiers=modifiers)
     options = SolverOptions(t0, t1, dt, rtol, max_step)
     return simulate_cs(info.fmu(version), options, start_values=params, model=model, events=events, outputs=outputs)

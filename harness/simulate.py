@@ -392,8 +392,13 @@ def simulate_model(
     library_file: Path | None = None,
     events: EventLog | None = None,
     outputs: list[str] | None = None,
+    modifiers: Mapping[str, float] | None = None,
 ) -> Result:
-    """Build (or reuse) the FMU of ``model`` and simulate it; defaults from its experiment annotation."""
+    """Build (or reuse) the FMU of ``model`` and simulate it; defaults from its experiment annotation.
+
+    ``params`` are set in the FMU; ``modifiers`` are structural parameters
+    (array sizes) that the FMU is built with (see :func:`harness.fmu.build_fmu`).
+    """
     from harness import native
     from harness.fmu import build_fmu
 
@@ -402,6 +407,6 @@ def simulate_model(
             start_time, stop_time, interval, tolerance)
     except ValueError as exc:
         raise SimulationError(model, "fmu", str(exc)) from None
-    info = build_fmu(model, library_file=library_file)
+    info = build_fmu(model, library_file=library_file, modifiers=modifiers)
     options = SolverOptions(t0, t1, dt, rtol, max_step)
     return simulate_fmu(info.fmu, options, start_values=params, model=model, events=events, outputs=outputs)

@@ -9,14 +9,49 @@ while neither the library sources, the options nor the tools changed.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import time
+from collections.abc import Mapping
 from pathlib import Path
 
+import rumoca
+
 from harness import library, native
+from harness.errors import CompileError
 from harness.fmu.compiled import CompiledInfo, compiled_cache_key, export_compiled, paths_for, read_counts
 from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
 
-__all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE"]
+__all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE",
+           "Modifiers"]
+
+Modifiers = Mapping[str, float]
+"""Values of structural parameters (array sizes such as nRollers), fixed when the FMU is built."""
+
+
+def _modifier_tag(modifiers: Modifiers | None) -> str:
+    """The part of an FMU's file name and cache key that its modifiers make."""
+    if not modifiers:
+        return ""
+    text = json.dumps({k: float(v) for k, v in sorted(modifiers.items())})
+    return "-m" + hashlib.sha256(text.encode()).hexdigest()[:10]
+
+
+def _dae_of(model: str, library_file: Path | None, modifiers: Modifiers | None) -> dict:
+    """Rumoca's DAE of ``model``, recompiled with ``modifiers`` when there are any."""
+    handle = native.load(model, library_file=library_file)
+    if modifiers:
+        known = set(handle.parameters.names)
+        unknown = sorted(set(modifiers) - known)
+        if unknown:
+            raise CompileError(model, f"no parameter(s) {', '.join(unknown)} to modify", compiler="rumoca")
+        # Rumoca type-checks a recompile: an Integer parameter wants an int.
+        values = {k: int(v) if float(v).is_integer() else float(v) for k, v in modifiers.items()}
+        try:
+            handle = handle.with_params(recompile=True, **values)
+        except rumoca.RumocaError as exc:
+            raise CompileError(model, f"with {values}: {exc}", compiler="rumoca") from exc
+    return handle.to_dict("dae")
 
 
 def build_fmu(
@@ -25,24 +60,26 @@ def build_fmu(
     library_file: Path | None = None,
     cache_dir: Path | None = None,
     force: bool = False,
+    modifiers: Modifiers | None = None,
 ) -> BuildInfo:
     """Build (or fetch from the cache) the FMU of ``model``.
 
-    The experiment annotation becomes the FMU's default experiment.  Errors are
+    The experiment annotation becomes the FMU's default experiment.
+    ``modifiers`` fix structural parameters (``{"nRollers": 8}``): the model is
+    recompiled with them, and the FMU is cached under its own name. Errors are
     :class:`~harness.errors.HarnessError` subclasses naming the model.
     """
     t0 = time.perf_counter()
     exp = native.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
-    key = cache_key(model, library.source_hash(root), options)
+    key = cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
     out = (cache_dir or DEFAULT_CACHE) / f"{model}-{key}.fmu"
     if out.exists() and not force:
         counts = (read_resource(out) or {}).get("counts", {})
         return BuildInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts.get("states", -1),
                          counts.get("event_indicators", -1), counts.get("nonlinear_blocks", -1))
-    handle = native.load(model, library_file=library_file)
-    return export_model(model, handle.to_dict("dae"), out, options)
+    return export_model(model, _dae_of(model, library_file, modifiers), out, options)
 
 
 def build_compiled(
@@ -51,16 +88,16 @@ def build_compiled(
     library_file: Path | None = None,
     cache_dir: Path | None = None,
     force: bool = False,
+    modifiers: Modifiers | None = None,
 ) -> CompiledInfo:
-    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model``."""
+    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu)."""
     t0 = time.perf_counter()
     exp = native.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
-    key = compiled_cache_key(model, library.source_hash(root), options)
+    key = compiled_cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
     out = paths_for(cache_dir or DEFAULT_CACHE, model, key)
     if all(p.exists() for p in out.values()) and not force:
         counts = read_counts(out["3.0"])
         return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
-    handle = native.load(model, library_file=library_file)
-    return export_compiled(model, handle.to_dict("dae"), out, options)
+    return export_compiled(model, _dae_of(model, library_file, modifiers), out, options)
