@@ -20,7 +20,7 @@ from pathlib import Path
 from harness.connectors import Balance
 from harness.connectors import connector_balance as _connector_balance
 from harness.errors import UnknownModelError
-from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, parse_experiment, scan_source
+from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, parse_experiment, read_source, scan_source
 
 __all__ = [
     "LIBRARY_FILE",
@@ -44,7 +44,7 @@ LIBRARY_ROOT: Path = REPO_ROOT / "OmniWheels"
 LIBRARY_FILE: Path = LIBRARY_ROOT / "package.mo"
 
 # root -> (signature of its .mo files, scanned classes)
-_cache: dict[Path, tuple[tuple[tuple[str, int, int], ...], list[ModelicaClass]]] = {}
+_cache: dict[Path, tuple[tuple[tuple[str, int, int], ...], list[ModelicaClass], list[LibraryScanError]]] = {}
 
 
 def source_files(root: Path | None = None) -> list[Path]:
@@ -54,25 +54,42 @@ def source_files(root: Path | None = None) -> list[Path]:
     return sorted(files, key=lambda p: p.relative_to(root).as_posix())
 
 
-def find_classes(root: Path | None = None) -> list[ModelicaClass]:
+def find_classes(root: Path | None = None, *, skipped: list[LibraryScanError] | None = None) -> list[ModelicaClass]:
     """Every class defined in the library (nested ones too), sorted by full name.
 
-    The scan is cached until a source file changes (size or modification time).
+    A file the scanner cannot read raises :class:`LibraryScanError`; with a
+    ``skipped`` list it is left out instead and its error appended, so that
+    one such file does not hide the classes (and experiment annotations) of
+    the others.  The scan is cached until a source file changes (size or
+    modification time).
     """
     root = Path(root or LIBRARY_ROOT).resolve()
     mo_files = [p for p in source_files(root) if p.suffix == ".mo"]
     signature = tuple((p.as_posix(), p.stat().st_mtime_ns, p.stat().st_size) for p in mo_files)
     cached = _cache.get(root)
-    if cached is not None and cached[0] == signature:
+    if cached is not None and cached[0] == signature and (skipped is not None or not cached[2]):
+        if skipped is not None:
+            skipped.extend(cached[2])
         return list(cached[1])
     classes: dict[str, ModelicaClass] = {}
+    errors: list[LibraryScanError] = []
     for path in mo_files:
-        for cls in scan_source(path.read_text(encoding="utf-8"), path):
+        try:
+            found = scan_source(read_source(path), path)
+        except (LibraryScanError, ValueError, UnicodeDecodeError) as exc:
+            error = exc if isinstance(exc, LibraryScanError) else LibraryScanError(path, str(exc))
+            if skipped is None:
+                raise error from None
+            errors.append(error)
+            continue
+        for cls in found:
             if cls.name in classes:
                 raise LibraryScanError(path, f"class {cls.name} is also defined in {classes[cls.name].path}")
             classes[cls.name] = cls
     result = sorted(classes.values(), key=lambda c: c.name)
-    _cache[root] = (signature, result)
+    _cache[root] = (signature, result, errors)
+    if skipped is not None:
+        skipped.extend(errors)
     return list(result)
 
 

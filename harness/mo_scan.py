@@ -19,19 +19,29 @@ from pathlib import Path
 
 from harness.errors import HarnessError
 
+BOM = "\ufeff"
 CLASS_KINDS = ("model", "block", "class", "package", "function", "record", "connector", "type")
 
 _PREFIX_WORDS = (
     "encapsulated|partial|final|replaceable|redeclare|inner|outer|expandable|pure|impure|operator"
 )
+# An identifier of the masked text: plain, or quoted (its characters masked to '_').
+_IDENT = r"(?:[A-Za-z_]\w*|'_+')"
 _TOKEN = re.compile(
     r"(?P<open>[(\[{])|(?P<close>[)\]}])"
     rf"|(?P<header>\b(?P<prefixes>(?:(?:{_PREFIX_WORDS})\s+)*)"
-    rf"(?P<kind>{'|'.join(CLASS_KINDS)})\s+(?P<ext>extends\s+)?(?P<name>[A-Za-z_]\w*))"
-    r"|(?P<end>\bend\s+(?P<endname>[A-Za-z_]\w*)\s*;)"
+    rf"(?P<kind>{'|'.join(CLASS_KINDS)})\s+(?P<ext>extends\s+)?(?P<name>{_IDENT}))"
+    # 'end B;', or 'end B constrainedby A;' of a replaceable long class definition
+    rf"|(?P<end>\bend\s+(?P<endname>{_IDENT})\s*(?:;|(?=constrainedby\b)))"
     r"|(?P<section>\b(?:public|protected)\b)"
 )
-_WITHIN = re.compile(r"^\s*within\b\s*(?P<name>[A-Za-z_][\w.]*)?\s*;")
+_WITHIN = re.compile(rf"^\s*within\b\s*(?P<name>{_IDENT}(?:\s*\.\s*{_IDENT})*)?\s*;")
+
+
+def read_source(path: Path | str) -> str:
+    """The text of a Modelica file (UTF-8, as the specification requires; a byte-order mark is kept
+    and masked as a space, so that offsets stay those of the file)."""
+    return Path(path).read_text(encoding="utf-8")
 
 
 class LibraryScanError(HarnessError):
@@ -118,6 +128,7 @@ class ModelicaClass:
     prefixes: tuple[str, ...] = ()
     body: str = field(default="", repr=False, compare=False)
     offset: int = field(default=0, compare=False)
+    extends_class: bool = False  # 'model extends B ... end B;' (a class-extends of an inherited class)
 
     @property
     def short_name(self) -> str:
@@ -138,7 +149,9 @@ def mask(text: str) -> str:
     """Return *text* with comments replaced by spaces and string contents by spaces.
 
     Newlines are kept, quotes are kept, and every other offset is unchanged,
-    so positions in the result are positions in *text*.
+    so positions in the result are positions in *text*.  The characters of a
+    quoted identifier become ``_`` (its name is read from *text* at the same
+    offsets), and a byte-order mark at the start becomes a space.
     """
     out = list(text)
     i, n = 0, len(text)
@@ -165,9 +178,20 @@ def mask(text: str) -> str:
                 if text[k] != "\n":
                     out[k] = " "
             i = j
-        elif c == "'":  # quoted identifier: skip verbatim
-            j = text.find("'", i + 1)
-            i = n if j < 0 else j + 1
+        elif c == "'":
+            # A quoted identifier ('x y', '\\'' with escapes): its characters become
+            # '_', so that nothing inside it reads as a keyword, a bracket or a string.
+            i += 1
+            while i < n and text[i] != "'":
+                if text[i] == "\\" and i + 1 < n:
+                    out[i] = "_"
+                    i += 1
+                out[i] = "_" if text[i] != "\n" else "\n"
+                i += 1
+            i += 1
+        elif c == BOM and i == 0:
+            out[i] = " "  # a UTF-8 byte-order mark before the within clause
+            i += 1
         else:
             i += 1
     return "".join(out)
@@ -327,6 +351,7 @@ class _Open:
     protected: bool
     section_protected: bool = False
     children: list[tuple[int, int]] = field(default_factory=list)
+    extends_class: bool = False
 
 
 def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]:
@@ -338,7 +363,7 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
     path = Path(path)
     masked = mask(text)
     wm = _WITHIN.match(masked)
-    within = (wm.group("name") or "") if wm else ""
+    within = re.sub(r"\s+", "", _original(text, wm, "name")) if wm and wm.group("name") else ""
     found: list[tuple[int, ModelicaClass]] = []
     stack: list[_Open] = []
     depth = 0
@@ -356,7 +381,7 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
             if depth == 0 and stack:
                 stack[-1].section_protected = m.group("section") == "protected"
         elif m.group("end"):
-            if depth != 0 or not stack or m.group("endname") != stack[-1].name:
+            if depth != 0 or not stack or _original(text, m, "endname") != stack[-1].name:
                 continue
             top = stack.pop()
             start, end = top.start, m.end()
@@ -371,7 +396,7 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
             if depth != 0:
                 continue  # e.g. redeclare model X = Y inside a modifier
             prefixes = tuple(m.group("prefixes").split())
-            name = m.group("name")
+            name = _original(text, m, "name")
             scope = stack[-1].full if stack else within
             full = f"{scope}.{name}" if scope else name
             protected = bool(stack and stack[-1].section_protected)
@@ -417,6 +442,7 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
                     start=m.start(),
                     description=s[0] if s else "",
                     protected=protected,
+                    extends_class=bool(m.group("ext")),
                 )
             )
     if stack:
@@ -424,6 +450,11 @@ def scan_source(text: str, path: Path | str = "<string>") -> list[ModelicaClass]
                                line=text.count("\n", 0, stack[-1].start) + 1)
     found.sort(key=lambda item: item[0])
     return [cls for _, cls in found]
+
+
+def _original(text: str, m: re.Match[str], group: str) -> str:
+    """What a group of a match in the masked text says in the original (quoted names are masked)."""
+    return text[m.start(group):m.end(group)]
 
 
 def _statement_end(masked: str, start: int) -> int:
@@ -471,6 +502,7 @@ def _make_class(top: _Open, path: Path, own: str) -> ModelicaClass:
         prefixes=top.prefixes,
         body=own,
         offset=top.start,
+        extends_class=top.extends_class,
     )
 
 
