@@ -14,6 +14,9 @@ from __future__ import annotations
 
 import difflib
 import math
+import signal
+import subprocess
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -21,7 +24,7 @@ import rumoca
 
 from harness import library
 from harness.errors import CompileError, SimulationError, UnknownModelError
-from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, scan_source
+from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, read_source, scan_source
 from harness.result import Result
 
 __all__ = ["ROUTE", "experiment_of", "load", "parameter_values", "simulate"]
@@ -45,16 +48,19 @@ def _find(model: str, library_file: Path | None) -> ModelicaClass | None:
     if library_file is None:
         return library.get_class(model)
     library_file = Path(library_file)
+    skipped: list[LibraryScanError] = []
     try:
         if library_file.name == "package.mo":
-            classes = library.find_classes(library_file.parent)
+            classes = library.find_classes(library_file.parent, skipped=skipped)
         else:
-            classes = scan_source(library_file.read_text(encoding="utf-8"), library_file)
+            classes = scan_source(read_source(library_file), library_file)
     except (LibraryScanError, ValueError, OSError):
         return None
     by_name = {c.name: c for c in classes}
     if model in by_name:
         return by_name[model]
+    if skipped:
+        return None  # it may be in a file the scanner could not read: Rumoca will say
     suggestions = difflib.get_close_matches(model, list(by_name), n=3, cutoff=0.6)
     raise UnknownModelError(model, suggestions, where=str(library_file))
 
@@ -85,12 +91,63 @@ def load(model: str, *, library_file: Path | None = None) -> rumoca.Model:
     cached = _models.get(key)
     if cached is not None:
         return cached
+    risky = _crash_risk(path)
+    if risky:
+        probe_load(path, model, risky)
     try:
         handle = rumoca.Session().load(str(path), model=model)
     except rumoca.RumocaError as exc:
         raise CompileError(model, _diagnostics(exc, path, model), compiler="rumoca") from exc
     _models[key] = handle
     return handle
+
+
+def _crash_risk(path: Path) -> str:
+    """Where the sources a Session reads hold a construct rumoca 0.10.2 is known to crash on ('' if none).
+
+    ``model extends B`` (a class-extends) makes its compiler die with a
+    segmentation fault, which would end the harness without a word.
+    """
+    try:
+        classes = (library.find_classes(path.parent, skipped=[]) if path.name == "package.mo"
+                   else scan_source(read_source(path), path))
+    except (LibraryScanError, ValueError, OSError):
+        return ""
+    for cls in classes:
+        if cls.extends_class:
+            line = read_source(cls.path).count("\n", 0, cls.offset) + 1
+            return f"the class-extends 'extends {cls.short_name}' at {cls.path}:{line}"
+    return ""
+
+
+PROBE_TIMEOUT = 300.0
+
+
+def probe_load(path: Path, model: str, risk: str) -> None:
+    """Compile ``model`` once in a child process; if the compiler crashes there, raise CompileError.
+
+    Rumoca's crash is a signal to the whole process, which no Python
+    handler survives, so the risky compile runs first where a crash costs
+    only the child (about the time of one load, and only for sources that
+    hold a risky construct, see :func:`_crash_risk`).  A compile error in
+    the child is left to the in-process load, which reports it as usual.
+    """
+    script = ("import sys, rumoca\n"
+              "try:\n    rumoca.Session().load(sys.argv[1], model=sys.argv[2])\n"
+              "except rumoca.RumocaError:\n    pass\n")
+    try:
+        proc = subprocess.run([sys.executable, "-c", script, str(path), model], capture_output=True, text=True,
+                              timeout=PROBE_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        raise CompileError(model, f"Rumoca did not finish compiling the model within {PROBE_TIMEOUT:g} s "
+                           f"(the sources hold {risk})", compiler="rumoca") from None
+    if proc.returncode < 0:
+        try:
+            name = signal.Signals(-proc.returncode).name
+        except ValueError:
+            name = f"signal {-proc.returncode}"
+        raise CompileError(model, f"the compiler crashed ({name}) while compiling the model: rumoca 0.10.2 fails "
+                           f"on {risk}; OpenModelica or Dymola compile such models", compiler="rumoca")
 
 
 def experiment_of(model: str, *, library_file: Path | None = None) -> Experiment:
@@ -164,11 +221,25 @@ def simulate(
     except (ValueError, RuntimeError) as exc:
         raise SimulationError(model, ROUTE, f"{type(exc).__name__}: {exc}") from exc
     time = r.time
+    notes: list[str] = []
     if len(time) == 0 or not math.isclose(float(time[-1]), t1, rel_tol=1e-9, abs_tol=1e-9 * max(1.0, abs(t1))):
         end = f"{float(time[-1]):g}" if len(time) else "the start"
-        detail = f"stopped at t={end} instead of {t1:g}"
-        if r.termination:
-            detail += f" ({r.termination})"
-        raise SimulationError(model, ROUTE, detail)
-    return Result(time, {name: r[name] for name in r.names}, model=model, route=ROUTE)
+        if len(time) and r.termination and _has_terminate(handle):
+            # terminate() ends a simulation successfully (Modelica 3.4, section 8.3.8)
+            notes.append(f"terminate() at t = {end}: {r.termination}")
+        else:
+            detail = f"stopped at t={end} instead of {t1:g}"
+            if r.termination:
+                detail += f" ({r.termination})"
+            raise SimulationError(model, ROUTE, detail)
+    return Result(time, {name: r[name] for name in r.names}, model=model, route=ROUTE, warnings=notes)
+
+
+def _has_terminate(handle: rumoca.Model) -> bool:
+    """Whether the model holds a terminate() (Rumoca reports its message as the termination reason)."""
+    try:
+        actions = handle.to_dict("dae")["storage"].get("event_actions", [])
+    except Exception:  # noqa: BLE001 - without the DAE the early stop stays an error
+        return False
+    return any("terminate" in (a.get("kind") or {}) for a in actions)
 
