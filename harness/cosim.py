@@ -38,12 +38,15 @@ class _Log:
         self.events: list[float] = []
         self.errors: list[str] = []
         self.warnings: list[str] = []
+        self.terminated: str | None = None  # "terminate() at t = ...: message"
 
     def __call__(self, category: bytes | None, message: bytes | None, status: int) -> None:
         text = (message or b"").decode("utf-8", "replace").replace("%%", "%")
         cat = (category or b"").decode("utf-8", "replace")
         if cat == "logEvents" and "event at t = " in text:
             self.events.append(float(text.rsplit("=", 1)[1]))
+        elif cat == "logEvents" and text.startswith("terminate() at t = "):
+            self.terminated = text
         elif cat == "logStatusWarning":
             # "<model>: warning at t = ...: <message>", as the ME route words it
             self.warnings.append(text.split(": ", 1)[1] if ": warning at t = " in text else text)
@@ -52,8 +55,9 @@ class _Log:
 
 
 def default_outputs(md) -> list[str]:
+    """Every variable but parameters, the harness's internal ones and the solver's counters (discrete ones too)."""
     return [v.name for v in md.modelVariables
-            if v.type in ("Real", "Float64") and v.causality not in _EXCLUDED_KINDS
+            if v.type in ("Real", "Float64", "Integer", "Int32", "Boolean") and v.causality not in _EXCLUDED_KINDS
             and not v.name.startswith(("__", "solver."))]
 
 
@@ -120,13 +124,14 @@ def simulate_cs(
         raise SimulationError(name, ROUTE, f"no variables named {missing} in {fmu.name}")
     is_fmi3 = md.fmiVersion.startswith("3")
     vrs = [variables[n].valueReference for n in outputs]
+    types = [variables[n].type for n in outputs]
     log = _Log()
     unzipdir = tempfile.mkdtemp(prefix="omniwheels-cs-")
     try:
         extract(str(fmu), unzipdir)
         slave = _slave(md, unzipdir, log)
         try:
-            return _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, events)
+            return _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events)
         finally:
             try:
                 slave.terminate()
@@ -137,24 +142,40 @@ def simulate_cs(
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, events) -> Result:
+def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events) -> Result:
     t0, t1 = options.start_time, options.stop_time
     interval = options.interval()
     get = slave.getFloat64 if is_fmi3 else slave.getReal
     set_ = slave.setFloat64 if is_fmi3 else slave.setReal
-    n_out = len(vrs)
-    buffer = (ctypes.c_uint32 * n_out)(*vrs)
-    data = (ctypes.c_double * n_out)()
+    real = [k for k, ty in enumerate(types) if ty in ("Real", "Float64")]
+    integer = [k for k, ty in enumerate(types) if ty in ("Integer", "Int32")]
+    boolean = [k for k, ty in enumerate(types) if ty == "Boolean"]
+    n_real, n_out = len(real), len(vrs)
+    buffer = (ctypes.c_uint32 * n_real)(*[vrs[k] for k in real])
+    data = (ctypes.c_double * n_real)()
     c_get = slave.fmi3GetFloat64 if is_fmi3 else slave.fmi2GetReal
+    get_int = slave.getInt32 if is_fmi3 else slave.getInteger
     component = slave.component
 
     def read() -> np.ndarray:
-        if n_out:
+        if n_real:
             if is_fmi3:
-                c_get(component, buffer, n_out, data, n_out)
+                c_get(component, buffer, n_real, data, n_real)
             else:
-                c_get(component, buffer, n_out, data)
-        return np.frombuffer(data, dtype=np.float64, count=n_out).copy()
+                c_get(component, buffer, n_real, data)
+        row = np.empty(n_out)
+        row[real] = np.frombuffer(data, dtype=np.float64, count=n_real)
+        if integer:
+            row[integer] = get_int([vrs[k] for k in integer])
+        if boolean:
+            row[boolean] = [float(b) for b in slave.getBoolean([vrs[k] for k in boolean])]
+        return row
+
+    def terminated_in_step(error: Exception | None, result: object) -> bool:
+        """terminate() ended the simulation inside a step (FMI 3: a flag; FMI 2: fmi2Discard)."""
+        if is_fmi3:
+            return bool(result[1]) if isinstance(result, tuple) else False
+        return error is not None and getattr(error, "status", None) == 2 and log.terminated is not None
 
     def failure(what: str, t: float) -> SimulationError:
         detail = "; ".join(log.errors) or f"{what} failed at t = {t:.9g}"
@@ -176,9 +197,19 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, ev
         times.append(t)
         rows.append(read())
         n_steps = int(np.ceil((t1 - t0) / interval - 1e-9)) if t1 > t0 else 0
+        stopped = log.terminated is not None
         for k in range(1, n_steps + 1):
+            if stopped:
+                break
             t_next = min(t0 + k * interval, t1)
-            slave.doStep(t, t_next - t)
+            try:
+                outcome, failed = slave.doStep(t, t_next - t), None
+            except Exception as error:  # noqa: BLE001 - fmpy's FMICallException
+                outcome, failed = None, error
+            if terminated_in_step(failed, outcome):
+                t_next, stopped = float(get([0])[0]), True  # the time at which it fired
+            elif failed is not None:
+                raise failed
             t = t_next
             times.append(t)
             rows.append(read())
@@ -192,8 +223,9 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, ev
     if events is not None:
         events.times.extend(log.events)
     table = np.asarray(rows, dtype=float).reshape(len(times), n_out)
+    notes = list(log.warnings) + ([log.terminated] if log.terminated else [])
     return Result(np.asarray(times), {n: table[:, i] for i, n in enumerate(outputs)}, model=name, route=ROUTE,
-                  stats=stats, warnings=list(log.warnings))
+                  stats=stats, warnings=notes)
 
 
 def _statistics(slave, is_fmi3, variables) -> dict[str, float]:

@@ -60,6 +60,51 @@ class EventLog:
     times: list[float] = field(default_factory=list)
 
 
+class FmuLog:
+    """What an FMU logs: its error messages and the message of a terminate() that ended the run."""
+
+    def __init__(self) -> None:
+        self.errors: list[str] = []
+        self.terminated: str | None = None
+
+    def __call__(self, category: bytes | str | None, message: bytes | str | None, status: int) -> None:
+        def text(v: bytes | str | None) -> str:
+            return v.decode("utf-8", "replace") if isinstance(v, bytes) else (v or "")
+
+        msg, cat = text(message).replace("%%", "%"), text(category)
+        if cat == "logEvents" and msg.startswith("terminate() at t = "):
+            self.terminated = msg
+        elif status >= 2:
+            self.errors.append(msg)
+
+    def fmi3(self, env, status, category, message) -> None:  # noqa: ANN001 - ctypes callback
+        self(category, message, status)
+
+    def fmi2(self, env, name, status, category, message) -> None:  # noqa: ANN001 - ctypes callback
+        self(category, message, status)
+
+
+def _instantiate(unzipdir: str, md: ModelDescription, log: FmuLog):
+    """A Model Exchange instance whose log messages go to ``log``."""
+    if md.fmiVersion.startswith("3"):
+        from fmpy.fmi3 import FMU3Model
+
+        fmu = FMU3Model(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.modelExchange.modelIdentifier,
+                        instanceName="omniwheels")
+        fmu.instantiate(logMessage=log.fmi3)
+        try:
+            fmu.setDebugLogging(True, ["logEvents"])  # terminate() messages come in this category
+        except Exception:  # noqa: BLE001 - CasADi's FMUs do not implement it; they never terminate
+            pass
+        return fmu
+    return instantiate_fmu(unzipdir, md, fmi_type="ModelExchange", logger=log.fmi2)
+
+
+def _not_finite(names: list[str], values: np.ndarray) -> list[str]:
+    bad = [f"{n} = {v:g}" for n, v in zip(names, values) if not np.isfinite(v)]
+    return bad[:5] + (["..."] if len(bad) > 5 else [])
+
+
 def validate(fmu: Path) -> list[str]:
     """Problems fmpy finds in the FMU's model description (empty when valid)."""
     problems = list(validate_fmu(str(fmu)))
@@ -120,30 +165,39 @@ def simulate_fmu(
         outputs = [
             v.name
             for v in md.modelVariables
-            if v.type in ("Real", "Float64")
+            if v.type in ("Real", "Float64", "Integer", "Int32", "Boolean")
             and v.causality not in ("parameter", "calculatedParameter", "independent")
-            and not v.name.startswith("__")
+            and not v.name.startswith(("__", "solver."))
         ]
     missing = sorted(set(outputs) - set(variables))
     if missing:
         raise SimulationError(model or md.modelName, "fmu", f"no variables named {missing} in {fmu.name}")
-    vrs = [variables[n].valueReference for n in outputs]  # type: ignore[attr-defined]
+    # Float64 outputs are read with one call per sample; Integer and Boolean ones (discrete variables) apart.
+    typed = [n for n in outputs if variables[n].type not in ("Real", "Float64")]  # type: ignore[attr-defined]
+    outputs = [n for n in outputs if n not in typed] + typed
+    vrs = [variables[n].valueReference for n in outputs[:len(outputs) - len(typed)]]  # type: ignore[attr-defined]
     # Assertion flags and Newton residual monitors are read with every sample.
     monitors = [(variables[f"__assert_{k}"].valueReference,  # type: ignore[attr-defined]
                  a["message"], [variables[f"__assert_{k}_{j}"].valueReference  # type: ignore[attr-defined]
-                                for j in range(a["arguments"])], a.get("level", "error"))
+                                for j in range(a["arguments"])], a.get("level", "error"), bool(a.get("at_end")))
                 for k, a in enumerate(side.get("asserts", []))]
     residuals = [(variables[f"__residual_{k}"].valueReference, names)  # type: ignore[attr-defined]
                  for k, names in enumerate(side.get("residuals", []))]
     start_values = _with_state_starts(side, dict(start_values or {}))
 
     unzipdir = tempfile.mkdtemp(prefix="omniwheels-fmu-")
+    log = FmuLog()
     try:
         extract(str(fmu), unzipdir)
-        instance = instantiate_fmu(unzipdir, md, fmi_type="ModelExchange")
+        instance = _instantiate(unzipdir, md, log)
         try:
             return _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
-                        monitors, residuals)
+                        monitors, residuals, typed, variables, log)
+        except SimulationError:
+            raise
+        except Exception as error:  # noqa: BLE001 - fmpy raises FMICallException on an FMI error status
+            detail = "; ".join(log.errors) or f"{type(error).__name__}: {error}"
+            raise SimulationError(model or md.modelName, "fmu", detail) from None
         finally:
             try:
                 instance.terminate()
@@ -185,6 +239,20 @@ def _event_iteration(instance, is_fmi3: bool) -> tuple[bool, float | None]:
             needed, terminate, _, _, defined, t_next = instance.newDiscreteStates()
         next_time = t_next if defined else None
     return terminate, next_time
+
+
+def _derivatives_not_finite(instance, md, is_fmi3: bool, nx: int) -> str:
+    """Which derivatives are NaN or infinite at the point where the solver gave up ('' if none)."""
+    if not nx:
+        return ""
+    try:
+        dx = (ctypes.c_double * nx)()
+        (instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives)(dx, nx)
+    except Exception:  # noqa: BLE001 - best effort, the solver's message is the essential part
+        return ""
+    names = [f"der({v.derivative.name})" for v in md.modelVariables if getattr(v, "derivative", None) is not None]
+    bad = _not_finite(names if len(names) == nx else [f"der(x[{k}])" for k in range(nx)], np.frombuffer(dx, count=nx))
+    return f" (not finite: {', '.join(bad)})" if bad else ""
 
 
 def _with_state_starts(side: dict, start_values: dict[str, float]) -> dict[str, float]:
@@ -242,8 +310,15 @@ class _Counters:
 
 
 def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
-         monitors, residuals) -> Result:
+         monitors, residuals, typed, variables, log) -> Result:
     name = model or md.modelName
+    notes: list[str] = []
+
+    def ended(t: float) -> bool:
+        """The model asked to terminate at t: terminate() ends a run successfully, with a note."""
+        notes.append(log.terminated or f"the model asked to terminate at t = {t:.9g}")
+        return True
+
     t0, t1 = options.start_time, options.stop_time
     interval = options.interval()
     max_step = options.max_step if options.max_step is not None else interval
@@ -256,9 +331,9 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         instance.enterInitializationMode()
     instance.exitInitializationMode()
     terminate, next_time_event = _event_iteration(instance, is_fmi3)
-    if terminate:
-        raise SimulationError(name, "fmu", f"the model asked to terminate during initialisation at t = {t0}")
-    instance.enterContinuousTimeMode()
+    stop = terminate and ended(t0)
+    if not stop:
+        instance.enterContinuousTimeMode()
 
     nx = md.numberOfContinuousStates
     nz = md.numberOfEventIndicators
@@ -293,20 +368,32 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     # Newton residuals together, into buffers allocated once.
     read = _Reader(instance, is_fmi3, list(vrs) + [m[0] for m in monitors] + [r[0] for r in residuals])
     n_out, n_mon = len(vrs), len(monitors)
+    int_vrs = [variables[n].valueReference for n in typed if variables[n].type in ("Integer", "Int32")]
+    bool_vrs = [variables[n].valueReference for n in typed if variables[n].type == "Boolean"]
+    get_int = instance.getInt32 if is_fmi3 else instance.getInteger
+    real_names = outputs[:n_out]
     worst_residual: list[float | str] = [0.0, ""]
     warnings: list[str] = []
     warned: set[int] = set()
 
-    def sample(t: float) -> None:
+    def sample(t: float, end: bool = False) -> None:
         values = read()
         times.append(t)
-        rows.append(values[:n_out])
+        row = values[:n_out]
+        if typed:
+            row = np.concatenate([row, np.asarray(get_int(int_vrs) if int_vrs else [], dtype=float),
+                                  np.asarray(instance.getBoolean(bool_vrs) if bool_vrs else [], dtype=float)])
+        rows.append(row)
+        if not np.all(np.isfinite(row)):
+            raise SimulationError(name, "fmu", f"not finite at t = {t:.9g}: "
+                                  f"{', '.join(_not_finite(real_names, row))} (an invalid argument of sqrt, log, "
+                                  "asin, ..., a division by zero, or an unstable solution)")
         flags = values[n_out:n_out + n_mon]
         if n_mon and np.any(flags > 0.5):
             failed = []
-            for k, ((_, message, arg_vrs, level), flag) in enumerate(zip(monitors, flags)):
-                if flag <= 0.5 or k in warned:
-                    continue
+            for k, ((_, message, arg_vrs, level, at_end), flag) in enumerate(zip(monitors, flags)):
+                if flag <= 0.5 or k in warned or (at_end and not end):
+                    continue  # an assertion of 'when terminal()' holds only at the end
                 args = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
                 if level == "warning":
                     warned.add(k)  # said once, at the first instant it holds
@@ -325,7 +412,10 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     t = t0
     n_grid = 0
     sample(t)
-    while not (t > t1 or isclose(t, t1, rel_tol=0, abs_tol=1e-12 * max(1.0, abs(t1)))):
+    states = (ctypes.c_double * max(nx, 1))()
+    side_states = [v.derivative.name for v in md.modelVariables if getattr(v, "derivative", None) is not None]
+    side_states = side_states if len(side_states) == nx else None
+    while not stop and not (t > t1 or isclose(t, t1, rel_tol=0, abs_tol=1e-12 * max(1.0, abs(t1)))):
         next_grid = t0 + (n_grid + 1) * interval
         target = min(next_grid, t1)
         if next_time_event is not None and next_time_event < target:
@@ -333,7 +423,8 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         try:
             state_event, _, t = solver.step(t, target)
         except RuntimeError as error:
-            raise SimulationError(name, "fmu", f"CVode failed at t = {t:.9g}: {error}") from None
+            raise SimulationError(name, "fmu", f"CVode failed at t = {t:.9g}: {error}"
+                                  + _derivatives_not_finite(instance, md, is_fmi3, nx)) from None
         instance.setTime(t)
         if nx == 0:
             # CasADi's FMU re-evaluates its equations when states are set, not when only
@@ -342,8 +433,9 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         step_event = False
         if md.modelExchange.needsCompletedIntegratorStep:
             step_event, terminate = instance.completedIntegratorStep()
-            if terminate:
-                raise SimulationError(name, "fmu", f"the model asked to terminate at t = {t:.9g}")
+            if terminate and ended(t):
+                sample(t)
+                break
         time_event = next_time_event is not None and isclose(t, next_time_event, rel_tol=0, abs_tol=1e-12)
         on_grid = isclose(t, next_grid, rel_tol=0, abs_tol=1e-9 * interval)
         if on_grid:
@@ -356,18 +448,29 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
                     events.times.append(t)
             instance.enterEventMode()
             terminate, next_time_event = _event_iteration(instance, is_fmi3)
-            if terminate:
-                raise SimulationError(name, "fmu", f"the model asked to terminate at t = {t:.9g}")
+            if terminate and ended(t):
+                sample(t)  # the values with which it ended
+                break
             instance.enterContinuousTimeMode()
             counters.bank(solver)
             solver.reset(t)
             sample(t)  # right limit
         elif on_grid or isclose(t, t1):
             sample(t)
+        if nx:
+            instance.getContinuousStates(states, nx)
+            if not np.all(np.isfinite(np.frombuffer(states, count=nx))):
+                raise SimulationError(name, "fmu", f"a state is not finite at t = {t:.9g}: " + ", ".join(
+                    _not_finite(side_states or [f"x[{k}]" for k in range(nx)], np.frombuffer(states, count=nx))))
 
     if float(worst_residual[0]) > NEWTON_RESIDUAL_LIMIT:
         raise SimulationError(name, "fmu", f"the Newton iteration for {worst_residual[1]} did not converge "
                               f"(residual {float(worst_residual[0]):.3g})")
+    if any(m[4] for m in monitors):
+        sample(times[-1], end=True)  # 'when terminal()': the assertions of the end
+        times.pop()
+        rows.pop()
+    instance.terminate()  # an FMU of the compiled route checks its 'when terminal()' assertions here
     counters.bank(solver)
     data = np.asarray(rows, dtype=float)
     return Result(
@@ -376,7 +479,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         model=name,
         route="fmu",
         stats=dict(counters.values),
-        warnings=warnings,
+        warnings=warnings + notes,
     )
 
 

@@ -115,9 +115,9 @@ BAD_MODELS = {
                CompileError, r"Bad\.M.*unexpected"),
     "unbalanced": ("package Bad\n model M\n  Real x(start=1); Real y;\n equation\n  der(x) = -x;\n end M;\nend Bad;\n",
                    CompileError, r"Bad\.M.*unbalanced"),
-    "unsupported": ("package Bad\n model M\n  Real x(start=1, fixed=true); discrete Real s(start=0);\n equation\n"
-                    "  der(x) = -x;\n  when x < 0.5 then\n   s = pre(s) + 1;\n  end when;\n end M;\nend Bad;\n",
-                    UnsupportedConstructError, r"Bad\.M.*unsupported construct"),
+    "unsupported": ("package Bad\n model M\n  Real x(start=1, fixed=true); Real y;\n equation\n"
+                    "  der(x) = -x;\n  y = delay(x, 0.1);\n end M;\nend Bad;\n",
+                    UnsupportedConstructError, r"Bad\.M.*unsupported construct: delay\(\) \(.*package\.mo:6\)"),
     "singular": ("package Bad\n model M\n  Real x(start=1, fixed=true); Real a; Real b;\n equation\n"
                  "  der(x) = a;\n  a = 2*x;\n  a = 3*time;\n end M;\nend Bad;\n",
                  UnsupportedConstructError, r"Bad\.M.*structurally singular.*package\.mo:7: a = 3\*time.*variables: b"),

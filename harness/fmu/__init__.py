@@ -5,12 +5,21 @@ by :mod:`harness.simulate`); ``build_compiled(model)`` the FMI 2.0 and 3.0
 FMUs with Model Exchange and Co-Simulation and CVODE inside
 (:mod:`harness.fmu.compiled`, run by :mod:`harness.cosim`).  Both are cached
 while neither the library sources, the options nor the tools changed.
+
+CasADi's FMUs have no discrete variables, no event iteration and no time
+events, so for a model with a discrete part (Integer, Boolean, enumeration
+or discrete Real variables, ``pre``, when-clauses other than ``reinit`` on one
+relation, ``sample``, ``initial()``, ``terminate``) ``build_fmu`` gives the
+compiled FMI 3.0 FMU instead: its Model Exchange interface, integrated by the
+same :mod:`harness.simulate` loop.  A marker file beside the ME cache entry
+remembers that choice, so a cached build needs no compiler run.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import re
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -20,6 +29,7 @@ import rumoca
 from harness import library, native
 from harness.errors import CompileError
 from harness.fmu.compiled import CompiledInfo, compiled_cache_key, export_compiled, paths_for, read_counts
+from harness.fmu.dae import translate
 from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
 
 __all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE",
@@ -74,12 +84,30 @@ def build_fmu(
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
     key = cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
-    out = (cache_dir or DEFAULT_CACHE) / f"{model}-{key}.fmu"
+    out = (cache_dir or DEFAULT_CACHE) / f"{file_stem(model)}-{key}.fmu"
+    hybrid = out.with_suffix(".compiled")  # marker: the model has a discrete part (see the module docstring)
+    if hybrid.exists() and not force:
+        return _as_me(build_compiled(model, library_file=library_file, cache_dir=cache_dir, modifiers=modifiers))
     if out.exists() and not force:
         counts = (read_resource(out) or {}).get("counts", {})
         return BuildInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts.get("states", -1),
                          counts.get("event_indicators", -1), counts.get("nonlinear_blocks", -1))
-    return export_model(model, _dae_of(model, library_file, modifiers), out, options)
+    dae = _dae_of(model, library_file, modifiers)
+    flat = translate(dae, model)
+    if flat.is_hybrid():
+        info = build_compiled(model, library_file=library_file, cache_dir=cache_dir, force=force,
+                              modifiers=modifiers, dae=dae)
+        hybrid.parent.mkdir(parents=True, exist_ok=True)
+        hybrid.write_text("the ME route uses the compiled FMU of this model\n")
+        return _as_me(info)
+    return export_model(model, dae, out, options, flat=flat)
+
+
+def _as_me(info: CompiledInfo) -> BuildInfo:
+    """The compiled FMI 3.0 FMU as the ME route's build (its Model Exchange interface)."""
+    c = info.counts
+    return BuildInfo(info.fmu("3.0"), info.cached, float(c.get("build_seconds", info.seconds)), int(c.get("states", -1)),
+                     int(c.get("event_indicators", -1)), int(c.get("nonlinear_blocks", -1)))
 
 
 def build_compiled(
@@ -89,15 +117,26 @@ def build_compiled(
     cache_dir: Path | None = None,
     force: bool = False,
     modifiers: Modifiers | None = None,
+    dae: dict | None = None,
 ) -> CompiledInfo:
-    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu)."""
+    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu).
+
+    ``dae``: Rumoca's DAE of the model when the caller has it already.
+    """
     t0 = time.perf_counter()
     exp = native.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
     key = compiled_cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
-    out = paths_for(cache_dir or DEFAULT_CACHE, model, key)
+    out = paths_for(cache_dir or DEFAULT_CACHE, file_stem(model), key)
     if all(p.exists() for p in out.values()) and not force:
         counts = read_counts(out["3.0"])
         return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
-    return export_compiled(model, _dae_of(model, library_file, modifiers), out, options)
+    return export_compiled(model, dae if dae is not None else _dae_of(model, library_file, modifiers), out, options)
+
+
+def file_stem(model: str) -> str:
+    """The model's name as a file name: quoted identifiers may hold '/', quotes, spaces and backslashes."""
+    if re.fullmatch(r"[A-Za-z0-9_.]+", model):
+        return model
+    return re.sub(r"[^A-Za-z0-9_.]", "_", model) + "-" + hashlib.sha256(model.encode()).hexdigest()[:8]

@@ -85,32 +85,22 @@ def _cramer(a: ca.MX, b: ca.MX) -> ca.MX:
 
 
 def _parameter_names(flat: FlatModel) -> set[str]:
-    return {s.name for s in flat.of_role("parameter")}
+    """Names that the continuous equations treat as known: parameters and the discrete variables' values."""
+    return {str(s) for s in flat.known_symbols()}
 
 
 def _substitute_all(flat: FlatModel, syms: list[ca.MX], vals: list[ca.MX]) -> None:
     """Replace ``syms`` by ``vals`` in every equation and event expression, in one pass."""
     if not syms:
         return
-    exprs: list[ca.MX] = list(flat.equations)
-    for z in flat.zero_crossings:
-        exprs.append(z.expression)
-    for a in flat.assertions:
-        exprs.append(a.violated)
-        exprs.extend(a.arguments)
-    for r in flat.reinits:
-        exprs += [r.condition, r.value]
+    events = flat.event_expressions()
+    exprs: list[ca.MX] = list(flat.equations) + events
     if not exprs:
         return
-    out = iter(ca.substitute(exprs, syms, vals))
-    flat.equations = [next(out) for _ in flat.equations]
-    for z in flat.zero_crossings:
-        z.expression = next(out)
-    for a in flat.assertions:
-        a.violated = next(out)
-        a.arguments = [next(out) for _ in a.arguments]
-    for r in flat.reinits:
-        r.condition, r.value = next(out), next(out)
+    out = ca.substitute(exprs, syms, vals)
+    n = len(flat.equations)
+    flat.equations = list(out[:n])
+    flat.set_event_expressions(list(out[n:]))
 
 
 def eliminate_alias_algebraics(flat: FlatModel) -> dict[str, ca.MX]:

@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 
+from harness.fmu import update
 from harness.fmu.causalize import ExplicitModel
 
 FUNCTIONS = ("ow_pre", "ow_ode", "ow_jac", "ow_out", "ow_check", "ow_update", "ow_start")
@@ -50,6 +51,9 @@ SOLVER_SECONDS = ("solver.odeSeconds", "solver.jacobianSeconds")
 STATISTICS = ("solver.steps", "solver.rhsEvaluations", "solver.jacobianEvaluations", "solver.rootEvaluations",
               "solver.events", "solver.newtonFailures", "solver.errorTestFailures", "solver.restarts")
 NEWTON_RESIDUAL_LIMIT = 1e-6
+# FMI types of the discrete memory's kinds (enumerations are exposed as their Integer values)
+_TYPES = {"integer": "Integer", "enumeration": "Integer", "boolean": "Boolean", "terminate": "Integer"}
+_TYPE_CODES = {"Real": 0, "Integer": 1, "Boolean": 2}  # ow_model.h: OW_TYPE_*
 
 
 @dataclass
@@ -65,6 +69,7 @@ class Variable:
     description: str = ""
     unit: str | None = None
     state_of: int | None = None  # for a derivative: the vr of its state
+    type: str = "Real"  # "Real", "Integer" (also enumerations), "Boolean": the FMI type it is exposed as
 
 
 @dataclass(frozen=True)
@@ -74,6 +79,7 @@ class AssertionInfo:
     first_argument_vr: int
     n_arguments: int
     is_warning: bool = False
+    at_end: bool = False
 
 
 @dataclass
@@ -138,13 +144,22 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
 
     params = flat.of_role("parameter")
     states = em.states
-    p = [s.symbol for s in params]
+    # The discrete memory d follows the parameters: the model's functions read both as one vector.
+    xdot = [values[str(flat.derivatives[s.name])] for s in states]
+    upd = update.build(flat, [s.name for s in states], resolve, xdot)
+    p = [s.symbol for s in params] + upd.symbols
     x = [s.symbol for s in states]
     t = flat.time
-    xdot = [values[str(flat.derivatives[s.name])] for s in states]
 
-    crossings = [z.expression for z in flat.zero_crossings] + [r.condition for r in flat.reinits]
-    z = [resolve(e) for e in crossings]
+    # when-conditions' relations are among the zero crossings (dae.py registers them)
+    z, z_origin = [], []
+    fixed = {str(v) for v in p}
+    for crossing in flat.zero_crossings:
+        e = resolve(crossing.expression)
+        if e.is_constant() or all(str(v) in fixed for v in ca.symvar(e)):
+            continue  # constant between events: it never crosses zero during integration
+        z.append(e)
+        z_origin.append(crossing.origin)
 
     # Variables: time, parameters, solver settings, states, then ow_out's outputs.
     variables: list[Variable] = [Variable("time", 0, "time", description="Simulation time")]
@@ -156,6 +171,10 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
 
     for s in params:
         add(s.name, "parameter", start=s.start, description=s.description or "", unit=s.unit)
+    discrete_offset = len(variables)
+    for m in upd.memory:
+        add(m.name, "discrete" if m.kind not in ("flag", "memory", "terminate") else "internal", start=m.start,
+            description=m.description, unit=m.unit, type=_TYPES.get(m.kind, "Real"))
     add(SOLVER_TOLERANCE, "solver", start=tolerance, description="Relative tolerance of CVODE (> 0)", unit="1")
     add(SOLVER_MAX_STEP, "solver", start=max_step, description="Maximum step of CVODE (> 0)", unit="s")
     state_offset = len(variables)
@@ -187,7 +206,8 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         for j, arg in enumerate(a.arguments):
             add(f"__assert_{k}_{j}", "monitor")
             y.append(resolve(arg))
-        assertions.append(AssertionInfo(a.message, flag.vr, first, len(a.arguments), a.level == "warning"))
+        assertions.append(AssertionInfo(a.message, flag.vr, first, len(a.arguments), a.level == "warning",
+                                        a.at_end))
     residuals: list[tuple[str, int]] = []
     for k, (names, res) in enumerate(em.nonlinear_residuals):
         v = add(f"__residual_{k}", "monitor", description=f"Newton residual of {names}")
@@ -195,7 +215,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         residuals.append((names, v.vr))
     monitor_slice = slice(monitor_first, len(y))
     indicator_offset = len(variables)
-    for k, (e, origin) in enumerate(zip(z, [c.origin for c in flat.zero_crossings] + ["when"] * len(flat.reinits))):
+    for k, (e, origin) in enumerate(zip(z, z_origin)):
         add(f"__event_indicator_{k}", "indicator", description=f"zero crossing of {origin}"[:200])
         y.append(e)
     n_out = len(y)
@@ -203,27 +223,22 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
                   "indicators", unit="s")
     add(SOLVER_SECONDS[1], "statistic", description="CPU seconds spent in the Jacobian", unit="s")
 
-    # Event update: a when-clause fires where its condition becomes true.
-    d_pre = ca.MX.sym("d_pre", len(flat.reinits))
-    conditions = [resolve(r.condition) < 0 for r in flat.reinits]
-    x_new = list(x)
-    state_index = {s.name: k for k, s in enumerate(states)}
-    for k, (r, c) in enumerate(zip(flat.reinits, conditions)):
-        i = state_index[r.state]
-        fire = ca.logic_and(c, d_pre[k] < 0.5)
-        # reinit values are computed from the states before the event (x, not x_new)
-        x_new[i] = ca.if_else(fire, resolve(r.value), x_new[i])
-    d_new = [ca.if_else(c, 1.0, 0.0) for c in conditions]
-
     x0 = [ca.MX(s.start) if s.start_expr is None else resolve(s.start_expr) for s in states]
+    x0 += [ca.MX(m.start) if m.start_expr is None else resolve(m.start_expr) for m in upd.memory]
 
     def vec(items: list) -> ca.MX:
         return ca.vertcat(*items) if items else ca.MX(0, 1)
 
     tv, xv, pv = t, vec(x), vec(p)
     # One MX function of everything, then SX when it expands (no rootfinder inside).
+    pre_syms = [d.pre for d in flat.discrete.values()]
+    if pre_syms and (xdot or z or y):
+        # pre(v) outside the event update: between events it equals the value held
+        held = ca.substitute(xdot + z + y, pre_syms, [d.symbol for d in flat.discrete.values()])
+        xdot, z, y = list(held[:len(xdot)]), list(held[len(xdot):len(xdot) + len(z)]), list(held[len(xdot) + len(z):])
+    d_pre = ca.MX.sym("d_pre", len(upd.memory))  # the runtime passes d here too; the expressions read it from p
     full = ca.Function("ow_all", [tv, xv, pv, d_pre],
-                       [vec(xdot), vec(z), vec(y), vec(x_new), vec(d_new), vec(x0)])
+                       [vec(xdot), vec(z), vec(y), vec(upd.x_new), vec(upd.d_new), vec(x0), upd.next_time])
     try:
         sx_full = full.expand()
         expanded = True
@@ -231,16 +246,16 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         sx_full = full
         expanded = False
     Sym = ca.SX if expanded else ca.MX
-    ts, xs, ps, ds = Sym.sym("t"), Sym.sym("x", len(x)), Sym.sym("p", len(p)), Sym.sym("d", len(flat.reinits))
+    ts, xs, ps, ds = Sym.sym("t"), Sym.sym("x", len(x)), Sym.sym("p", len(p)), Sym.sym("d", len(upd.memory))
     outs = sx_full(ts, xs, ps, ds)
     outs = list(outs) if isinstance(outs, (list, tuple)) else [outs]
-    f_xdot, f_z, f_y, f_xnew, f_dnew, f_x0 = outs
-    # Parameter-only work, once: q holds what depends on p alone.
+    f_xdot, f_z, f_y, f_xnew, f_dnew, f_x0, f_tnext = outs
+    # Parameter-only work, once: q holds what depends on p (and the discrete memory) alone.
     if len(p):
-        extracted, qsyms, qvals = ca.extract_parametric([f_xdot, f_z, f_y, f_xnew, f_dnew], ps,
+        extracted, qsyms, qvals = ca.extract_parametric([f_xdot, f_z, f_y, f_xnew, f_dnew, f_tnext], ps,
                                                            {"extract_trivial": True})
     else:
-        extracted, qsyms, qvals = [f_xdot, f_z, f_y, f_xnew, f_dnew], [], []
+        extracted, qsyms, qvals = [f_xdot, f_z, f_y, f_xnew, f_dnew, f_tnext], [], []
     qs = ca.vertcat(*qsyms) if qsyms else Sym(0, 1)
     qv = ca.vertcat(*qvals) if qvals else Sym(0, 1)
     # An extracted part may itself refer to earlier extracted parts (seen with an
@@ -249,7 +264,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         if not qsyms or not ca.depends_on(qv, qs):
             break
         qv = ca.substitute(qv, qs, qv)
-    e_xdot, e_z, e_y, e_xnew, e_dnew = extracted
+    e_xdot, e_z, e_y, e_xnew, e_dnew, e_tnext = extracted
     jac = ca.jacobian(e_xdot, xs) if len(x) else Sym(0, 0)
 
     funcs = [
@@ -258,7 +273,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         ca.Function("ow_jac", [ts, xs, qs], [jac]),
         ca.Function("ow_out", [ts, xs, qs], [e_y]),
         ca.Function("ow_check", [ts, xs, qs], [e_y[monitor_slice.start:monitor_slice.stop]]),
-        ca.Function("ow_update", [ts, xs, qs, ds], [e_xnew, e_dnew]),
+        ca.Function("ow_update", [ts, xs, qs, ds], [e_xnew, e_dnew, e_tnext]),
         # From the start expressions themselves: an unexpanded f_x0 is a call of
         # ow_all, which depends (structurally) on every input.
         ca.Function("ow_start", [ps], [f_x0]) if expanded else ca.Function("ow_start", [pv], [vec(x0)]),
@@ -268,11 +283,12 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
     for f in funcs:
         cg.add(f)
     integers = [(name, len(variables) + k) for k, name in enumerate(STATISTICS)]
-    info = _model_info(flat.name, token, variables, states, assertions, residuals, n_params=len(p),
+    info = _model_info(flat.name, token, variables, states, assertions, residuals, n_params=len(params),
                        state_offset=state_offset, out_offset=out_offset, n_out=n_out, n_z=len(z),
                        monitors=(out_offset + monitor_slice.start, monitor_slice.stop - monitor_slice.start),
-                       n_d=len(flat.reinits), n_q=int(qs.numel()), seconds_vr=seconds.vr,
-                       start_time=start_time, stop_time=stop_time)
+                       n_d=len(upd.memory), n_q=int(qs.numel()), seconds_vr=seconds.vr,
+                       start_time=start_time, stop_time=stop_time, discrete_offset=discrete_offset,
+                       terminate_messages=upd.terminate_messages)
     source = cg.dump() + "\n" + info
     counts = {
         "states": len(x),
@@ -282,6 +298,8 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         "outputs": n_out,
         "jacobian_nonzeros": int(jac.nnz()),
         "nonlinear_blocks": sum(1 for b in em.blocks if not b.linear),
+        "discrete_variables": len(flat.discrete),
+        "when_conditions": len(flat.atoms),
     }
     return ModelCode(identifier, variables, integers, source, len(x), len(z), state_offset, indicator_offset,
                      expanded, counts)
@@ -312,30 +330,37 @@ def _c_double(v: float) -> str:
 def _model_info(model: str, token: str, variables: list[Variable], states, assertions: list[AssertionInfo],
                 residuals: list[tuple[str, int]], *, n_params: int, state_offset: int, out_offset: int, n_out: int,
                 n_z: int, monitors: tuple[int, int], n_d: int, n_q: int, seconds_vr: int, start_time: float,
-                stop_time: float) -> str:
+                stop_time: float, discrete_offset: int, terminate_messages: list[str]) -> str:
     """The ``OW_MODEL`` table of ow_model.h for this model."""
     starts = ", ".join(_c_double(v.start if v.start is not None else 0.0) for v in variables)
+    types = ", ".join(str(_TYPE_CODES[v.type]) for v in variables)
     names = ", ".join(_c_string(s.name) for s in states) or "0"
+    all_names = ", ".join(_c_string(v.name) for v in variables)
     asserts = ", ".join(f"{{{_c_string(a.message)}, {a.flag_vr}, {a.first_argument_vr}, {a.n_arguments}, "
-                        f"{int(a.is_warning)}}}" for a in assertions) or "{0, 0, 0, 0, 0}"
+                        f"{int(a.is_warning)}, {int(a.at_end)}}}" for a in assertions) or "{0, 0, 0, 0, 0, 0}"
     res = ", ".join(f"{{{_c_string(n)}, {vr}}}" for n, vr in residuals) or "{0, 0}"
+    terminates = ", ".join(_c_string(m) for m in terminate_messages) or "0"
+    # d: [__initial, __event, discrete variables..., when memory..., __terminate]
     return f"""
 /* ---- model tables (harness/fmu/codegen.py) ---- */
 #include <math.h>
 #include "ow_model.h"
 
 static const double ow_start_values[{len(variables)}] = {{{starts}}};
+static const unsigned char ow_types[{len(variables)}] = {{{types}}};
 static const char* const ow_state_names[] = {{{names}}};
+static const char* const ow_names[] = {{{all_names}}};
 static const ow_assertion ow_assertions[] = {{{asserts}}};
 static const ow_residual ow_residuals[] = {{{res}}};
+static const char* const ow_terminate_messages[] = {{{terminates}}};
 
 const ow_model_info OW_MODEL = {{
     .model_name = {_c_string(model)},
     .token = {_c_string(token)},
     .n_real = {len(variables)},
     .n_params = {n_params},
-    .vr_tolerance = {n_params + 1},
-    .vr_max_step = {n_params + 2},
+    .vr_tolerance = {discrete_offset + n_d},
+    .vr_max_step = {discrete_offset + n_d + 1},
     .vr_seconds = {seconds_vr},
     .state_offset = {state_offset},
     .n_states = {len(states)},
@@ -346,13 +371,18 @@ const ow_model_info OW_MODEL = {{
     .derivative_offset = {out_offset},
     .n_event_indicators = {n_z},
     .n_discrete = {n_d},
+    .discrete_offset = {discrete_offset},
     .n_q = {n_q},
     .start = ow_start_values,
+    .types = ow_types,
+    .names = ow_names,
     .state_names = ow_state_names,
     .n_assertions = {len(assertions)},
     .assertions = ow_assertions,
     .n_residuals = {len(residuals)},
     .residuals = ow_residuals,
+    .n_terminates = {len(terminate_messages)},
+    .terminate_messages = ow_terminate_messages,
     .newton_residual_limit = {_c_double(NEWTON_RESIDUAL_LIMIT)},
     .start_time = {_c_double(start_time)},
     .stop_time = {_c_double(stop_time)},

@@ -89,7 +89,8 @@ def export_compiled(model: str, dae_json: dict, out: dict[str, Path], options: E
         counts["compile_seconds"] = round(t_compiled - t_generated, 3)
         counts["build_seconds"] = round(time.perf_counter() - t0, 3)
         resource = {"model": model, "counts": counts, "statistics": [n for n, _ in code.integers],
-                    "states": [v.name for v in code.of_kind("state")]}
+                    "states": [v.name for v in code.of_kind("state")],
+                    "terminate_messages": [t.message for t in flat.terminates]}
         for version in VERSIONS:
             xml = model_description(code, model, token, version, options, interval)
             _pack(out[version], identifier, version, xml, binaries[version], resource)
@@ -152,8 +153,12 @@ def _number(v: float) -> str:
     return repr(float(v)) if v == v and abs(v) != float("inf") else ("INF" if v > 0 else "-INF")
 
 
+_DISCRETE = ("local", "discrete", None)  # discrete variables and the event update's memory
+
+
 def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
     causality, variability, initial = {
+        "discrete": _DISCRETE, "internal": _DISCRETE,
         "time": ("independent", "continuous", None),
         "parameter": ("parameter", "fixed", "exact"),
         "solver": ("parameter", "fixed", "exact"),
@@ -167,6 +172,8 @@ def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
     head += _attr("causality", causality) + _attr("variability", variability)
     if initial:
         head += _attr("initial", initial)
+    if v.type != "Real":
+        return f"    {head}><{v.type}/></ScalarVariable>"
     real = "<Real"
     if v.unit:
         real += _attr("unit", v.unit)
@@ -179,6 +186,7 @@ def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
 
 def _variable_fmi3(v: Variable) -> str:
     causality, variability, initial = {
+        "discrete": _DISCRETE, "internal": _DISCRETE,
         "time": ("independent", "continuous", None),
         "parameter": ("parameter", "fixed", "exact"),
         "solver": ("parameter", "fixed", "exact"),
@@ -186,13 +194,14 @@ def _variable_fmi3(v: Variable) -> str:
         "calculated": ("calculatedParameter", "fixed", None),
         "output": ("output", "continuous", None),
     }.get(v.kind, ("local", "continuous", None))
-    text = f"<Float64{_attr('name', v.name)}{_attr('valueReference', v.vr)}"
+    tag = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}[v.type]
+    text = f"<{tag}{_attr('name', v.name)}{_attr('valueReference', v.vr)}"
     if v.description:
         text += _attr("description", v.description)
     text += _attr("causality", causality) + _attr("variability", variability)
     if initial:
         text += _attr("initial", initial)
-    if v.unit:
+    if v.unit and v.type == "Real":
         text += _attr("unit", v.unit)
     if v.state_of is not None:
         text += _attr("derivative", v.state_of)

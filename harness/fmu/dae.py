@@ -24,6 +24,7 @@ a silently different model.
 from __future__ import annotations
 
 import itertools
+import math
 import re
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -63,11 +64,74 @@ class ZeroCrossing:
 
 @dataclass
 class Reinit:
-    """``when <crossing becomes negative> then reinit(state, value)``."""
+    """``when <condition> then reinit(state, value)``.
 
-    condition: ca.MX  # fires when this expression becomes negative
+    ``condition`` is the crossing form the CasADi route uses (the when fires as
+    it becomes negative; None when the condition is no single relation);
+    ``trigger`` indexes :attr:`FlatModel.triggers`, which the compiled route's
+    event update uses.
+    """
+
+    condition: ca.MX | None
     state: str
     value: ca.MX
+    trigger: int = -1
+
+
+@dataclass
+class Branch:
+    """One way a discrete variable gets its value: at every event iteration, or when a trigger fires."""
+
+    trigger: int | None  # index into FlatModel.triggers; None: an equation outside any when-clause
+    value: ca.MX
+    origin: str
+
+
+@dataclass
+class Discrete:
+    """A discrete-time variable (discrete Real, Integer, Boolean, enumeration).
+
+    ``symbol`` is its value, held between events (the continuous equations
+    read it like a parameter); ``pre`` is ``pre(name)``.  ``branches`` are in
+    priority order (``when`` before ``elsewhen``); when none is active the
+    variable keeps its value.
+    """
+
+    name: str
+    kind: str  # "real", "integer", "boolean", "enumeration"
+    symbol: ca.MX
+    pre: ca.MX
+    start: float = 0.0
+    start_expr: ca.MX | None = None
+    branches: list[Branch] = field(default_factory=list)
+    description: str | None = None
+    unit: str | None = None
+    origin: str = ""
+
+
+@dataclass
+class WhenAtom:
+    """A Boolean condition of a when-clause whose rise (false -> true) fires it."""
+
+    expression: ca.MX
+    origin: str
+    at_initial: bool = False  # holds initial(): may fire at initialisation
+
+
+@dataclass
+class Trigger:
+    """A when-clause's condition: fires when any of its atoms rises (a vector condition has several)."""
+
+    atoms: list[int]
+    origin: str
+
+
+@dataclass
+class Terminate:
+    """``when <trigger> then terminate(message)``: the simulation ends, successfully, there."""
+
+    trigger: int
+    message: str
 
 
 @dataclass
@@ -78,6 +142,7 @@ class Assertion:
     message: str
     arguments: list[ca.MX] = field(default_factory=list)
     level: str = "error"  # "warning": reported once, the simulation goes on
+    at_end: bool = False  # in 'when terminal()': checked once, when the simulation ends
 
 
 @dataclass
@@ -93,9 +158,63 @@ class FlatModel:
     reinits: list[Reinit] = field(default_factory=list)
     assertions: list[Assertion] = field(default_factory=list)
     time: ca.MX = field(default_factory=lambda: ca.MX.sym("time"))
+    # The discrete half: variables, when-clause triggers and their atoms, terminate(), sample() instants.
+    discrete: dict[str, Discrete] = field(default_factory=dict)
+    triggers: list[Trigger] = field(default_factory=list)
+    atoms: list[WhenAtom] = field(default_factory=list)
+    terminates: list[Terminate] = field(default_factory=list)
+    samples: list[tuple[float, float]] = field(default_factory=list)  # (start, interval) of sample()
+    # initial() (1 during initialisation) and the event-iteration flag (1 while an event is
+    # handled: sample() is true only then); both are inputs the FMU sets.
+    initial_flag: ca.MX = field(default_factory=lambda: ca.MX.sym("__initial"))
+    event_flag: ca.MX = field(default_factory=lambda: ca.MX.sym("__event"))
+    uses_initial: bool = False
+    # (placeholder, g): dg/dt, filled in by the event update (see _Translator.right_limit)
+    rates: list[tuple[ca.MX, ca.MX]] = field(default_factory=list)
 
     def of_role(self, *roles: str) -> list[Scalar]:
         return [s for s in self.scalars.values() if s.role in roles]
+
+    def is_hybrid(self) -> bool:
+        """Whether the model has a discrete part beyond reinit on single relations (the CasADi route's limit)."""
+        return bool(self.discrete or self.terminates or self.samples or self.uses_initial
+                    or any(r.condition is None for r in self.reinits))
+
+    def known_symbols(self) -> list[ca.MX]:
+        """Symbols that the continuous equations read but do not determine: parameters and discrete values."""
+        syms = [s.symbol for s in self.of_role("parameter") if s.symbol is not None]
+        return syms + [d.symbol for d in self.discrete.values()] + [self.initial_flag, self.event_flag]
+
+    def event_expressions(self) -> list[ca.MX]:
+        """Every expression besides the equations, in the order :meth:`set_event_expressions` takes them."""
+        out: list[ca.MX] = [z.expression for z in self.zero_crossings]
+        for a in self.assertions:
+            out += [a.violated, *a.arguments]
+        for r in self.reinits:
+            out += [r.condition if r.condition is not None else ca.MX(0), r.value]
+        for d in self.discrete.values():
+            out += [b.value for b in d.branches]
+        out += [a.expression for a in self.atoms]
+        out += [g for _, g in self.rates]
+        return out
+
+    def set_event_expressions(self, values: list[ca.MX]) -> None:
+        it = iter(values)
+        for z in self.zero_crossings:
+            z.expression = next(it)
+        for a in self.assertions:
+            a.violated = next(it)
+            a.arguments = [next(it) for _ in a.arguments]
+        for r in self.reinits:
+            cond = next(it)
+            r.condition = cond if r.condition is not None else None
+            r.value = next(it)
+        for d in self.discrete.values():
+            for b in d.branches:
+                b.value = next(it)
+        for a in self.atoms:
+            a.expression = next(it)
+        self.rates = [(r, next(it)) for r, _ in self.rates]
 
 
 _BINARY: dict[str, Callable[[Any, Any], Any]] = {
@@ -111,6 +230,8 @@ _BINARY: dict[str, Callable[[Any, Any], Any]] = {
 }
 
 _RELATIONS = {"greater", "greater_equal", "less", "less_equal"}
+_INTEGER_PARTS = ("floor", "ceil", "integer", "div", "mod", "rem")
+WHILE_LIMIT = 10_000  # iterations of a while-loop in a function that the translation unrolls
 
 _UNARY_MATH: dict[str, Callable[[Any], Any]] = {
     "sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "asin": ca.asin, "acos": ca.acos,
@@ -118,6 +239,9 @@ _UNARY_MATH: dict[str, Callable[[Any], Any]] = {
     "log": ca.log, "log10": ca.log10, "sqrt": ca.sqrt,
 }
 
+
+# A time is an instant of sample(start, interval) when (time - start)/interval is this close to an integer.
+SAMPLE_TOLERANCE = 1e-9
 
 # Marks where a run-time String(x) goes in an assert message (control characters
 # never appear in Modelica source text).
@@ -161,6 +285,20 @@ def _if_else(c: Value, a: Value, b: Value) -> Value:
     return _map(lambda x, y: ca.if_else(c, _mx(x), _mx(y)), a, b)
 
 
+def _and(a: Value, b: Value) -> Value:
+    if _is_num(a) and _is_num(b):
+        return bool(a) and bool(b)
+    if _is_num(a):
+        return b if bool(a) else False
+    if _is_num(b):
+        return a if bool(b) else False
+    return ca.logic_and(_mx(a), _mx(b))
+
+
+def _not(a: Value) -> Value:
+    return (not bool(a)) if _is_num(a) else ca.logic_not(_mx(a))
+
+
 def _depends(v: Value) -> bool:
     return isinstance(v, ca.MX) and not v.is_constant()
 
@@ -197,12 +335,19 @@ class _Translator:
         self.functions = self.s["functions"]
         self.flat = FlatModel(model)
         self.var_values: dict[int, Value] = {}
+        self.pre_values: dict[int, Value] = {}  # pre() of the discrete variables
+        self.string_vars: set[int] = set()  # String variables: constants, folded where they are bound
         self.crossing_keys: set[str] = set()
         self._building_parameters = True
+        self.current_where = ""  # file:line of the equation being translated, for error messages
 
     # ----------------------------------------------------------------- errors
-    def unsupported(self, construct: str, variables: list[str] | None = None) -> UnsupportedConstructError:
-        return UnsupportedConstructError(self.model, construct, variables or [])
+    def unsupported(self, construct: str, variables: list[str] | None = None,
+                    where: str = "") -> UnsupportedConstructError:
+        """The error for a construct the exporter cannot translate; ``where`` is ``file:line`` if known."""
+        where = where or self.current_where
+        return UnsupportedConstructError(self.model, f"{construct} ({where})" if where else construct,
+                                         variables or [])
 
     # -------------------------------------------------------------- variables
     def shape(self, var: dict[str, Any]) -> tuple[int, ...]:
@@ -221,6 +366,42 @@ class _Translator:
             return [((), name)]
         return [(idx, f"{name}[{','.join(str(i + 1) for i in idx)}]") for idx in np.ndindex(shape)]
 
+    def declared_at(self, var: dict[str, Any]) -> str:
+        """``file:line`` of a variable's declaration, or '' when Rumoca gives no position."""
+        return self.position((var.get("declaration") or {}).get("span"))
+
+    def position(self, span: dict[str, Any] | None) -> str:
+        if not span or span.get("source") not in self.sources:
+            return ""
+        path, text = self.sources[span["source"]]
+        return f"{path}:{text.count(chr(10), 0, span['start']) + 1}"
+
+    def build_discrete_variable(self, i: int, var: dict[str, Any]) -> None:
+        """Symbols of a discrete variable's elements: the value held between events and pre()."""
+        kind = self.scalar_type(var)
+        if kind == "string":
+            self.string_vars.add(i)
+            return
+        if kind not in ("real", "integer", "boolean", "enumeration"):
+            raise self.unsupported(f"discrete variable {var['name']} of type {kind}", [var["name"]],
+                                   where=self.declared_at(var))
+        shape = self.shape(var)
+        attrs = var["attributes"]
+        elems = np.empty(shape, dtype=object) if shape else None
+        pres = np.empty(shape, dtype=object) if shape else None
+        for idx, ename in self.element_names(var["name"], shape):
+            d = Discrete(ename, kind, ca.MX.sym(ename), ca.MX.sym(f"pre({ename})"),
+                         description=attrs.get("description"),
+                         unit=attrs.get("unit") if isinstance(attrs.get("unit"), str) else None,
+                         origin=self.declared_at(var))
+            self.flat.discrete[ename] = d
+            if elems is not None and pres is not None:
+                elems[idx], pres[idx] = d.symbol, d.pre
+            else:
+                self.var_values[i], self.pre_values[i] = d.symbol, d.pre
+        if elems is not None:
+            self.var_values[i], self.pre_values[i] = elems, pres
+
     def build_variables(self) -> None:
         # Parameters first (in declaration order, resolving bindings lazily), then the rest.
         self.param_state: dict[int, str] = {}
@@ -228,11 +409,15 @@ class _Translator:
             role = var["role"]
             if role in ("parameter", "constant"):
                 continue
+            if role in ("discrete_real", "discrete_value"):
+                self.build_discrete_variable(i, var)
+                continue
             if role not in ("state", "algebraic", "output"):
-                raise self.unsupported(f"variable role '{role}' of {var['name']} (discrete variables, inputs and "
-                                       "clocked variables are not exported)", [var["name"]])
+                raise self.unsupported(f"variable role '{role}' of {var['name']} (inputs and clocked variables "
+                                       "are not exported)", [var["name"]], where=self.declared_at(var))
             if self.scalar_type(var) != "real":
-                raise self.unsupported(f"non-Real {role} variable {var['name']}", [var["name"]])
+                raise self.unsupported(f"non-Real {role} variable {var['name']}", [var["name"]],
+                                       where=self.declared_at(var))
             shape = self.shape(var)
             attrs = var["attributes"]
             elems = np.empty(shape, dtype=object) if shape else None
@@ -258,7 +443,7 @@ class _Translator:
         self._building_parameters = False
         # Start values may depend on parameters: keep the expression, default numerically.
         for i, var in enumerate(self.variables):
-            if var["role"] in ("parameter", "constant"):
+            if var["role"] in ("parameter", "constant") or i in self.string_vars:
                 continue
             start_node = var["attributes"].get("start")
             if start_node is None:
@@ -268,9 +453,29 @@ class _Translator:
             for idx, ename in self.element_names(var["name"], shape):
                 v = value[idx] if isinstance(value, np.ndarray) and value.shape == shape else (
                     value.flat[0] if isinstance(value, np.ndarray) else value)
-                self.set_start(self.flat.scalars[ename], v)
+                self.set_start(self.flat.scalars.get(ename) or self.flat.discrete[ename], v)
+        self.initial_discrete_values()
 
-    def set_start(self, scalar: Scalar, v: Value) -> None:
+    def initial_discrete_values(self) -> None:
+        """``initial equation d = <expr>`` of a discrete variable: its value at the start (expr of parameters)."""
+        for entry in self.s.get("initial_discrete_values", []):
+            var = self.variables[entry["target"]]
+            where = self.position((entry.get("provenance") or {}).get("span")) or self.declared_at(var)
+            value = self.eval(entry["value"], {})
+            shape = self.shape(var)
+            params = {s.name for s in self.flat.of_role("parameter", "dependent")}
+            for idx, ename in self.element_names(var["name"], shape):
+                v = value[idx] if isinstance(value, np.ndarray) and value.shape == shape else value
+                if isinstance(v, ca.MX) and any(str(x) not in params for x in ca.symvar(v)):
+                    raise self.unsupported(f"an initial equation for {ename} in terms of the model's variables "
+                                           "(only parameters are exported)", [ename], where=where)
+                if ename not in self.flat.discrete:
+                    raise self.unsupported(f"an initial value for {ename}", [ename], where=where)
+                self.set_start(self.flat.discrete[ename], v)
+        if self.s.get("initial_parameter_values"):
+            raise self.unsupported("parameters computed by initial equations (fixed = false)")
+
+    def set_start(self, scalar: Scalar | Discrete, v: Value) -> None:
         if _is_num(v):
             scalar.start = float(v)
         else:
@@ -307,18 +512,42 @@ class _Translator:
                 arr = np.broadcast_to(arr, shape).copy()
             result = np.empty(shape, dtype=object)
             for idx, ename in self.element_names(var["name"], shape):
-                result[idx] = self._parameter_scalar(ename, arr[idx], structural, attrs)
+                result[idx] = self._parameter_scalar(ename, arr[idx], structural, attrs, var["role"] == "constant")
         else:
-            result = self._parameter_scalar(var["name"], value, structural, attrs)
+            result = self._parameter_scalar(var["name"], value, structural, attrs, var["role"] == "constant")
         self.var_values[i] = result
         self.param_state[i] = "done"
         return result
 
-    def _parameter_scalar(self, name: str, value: Value, structural: bool, attrs: dict[str, Any]) -> Value:
+    def numeric_value(self, value: Value, name: str) -> Value:
+        """``value``, an expression of parameters, at the parameters' values (unchanged if it is more)."""
+        if not isinstance(value, ca.MX):
+            return value
+        params = self.flat.of_role("parameter", "dependent")
+        by_name = {s.name: s for s in params}
+        if any(str(v) not in by_name for v in ca.symvar(value)):
+            return value
+        expr = value
+        for _ in range(len(params) + 1):  # dependent parameters: resolve their bindings first
+            deps = [v for v in ca.symvar(expr) if by_name[str(v)].role == "dependent"]
+            if not deps:
+                break
+            expr = ca.substitute([expr], deps, [by_name[str(v)].start_expr for v in deps])[0]
+        syms = ca.symvar(expr)
+        if syms:
+            expr = ca.substitute([expr], syms, [ca.MX(by_name[str(v)].start) for v in syms])[0]
+        return float(ca.evalf(expr))
+
+    def _parameter_scalar(self, name: str, value: Value, structural: bool, attrs: dict[str, Any],
+                          constant: bool = False) -> Value:
         desc = attrs.get("description")
         unit = attrs.get("unit") if isinstance(attrs.get("unit"), str) else None
         if isinstance(value, str):
             return value
+        if structural and not _is_num(value) and constant:
+            # A constant bound to a parameter (a record constant whose field is a parameter):
+            # a constant is fixed at translation, so it takes the parameter's value there.
+            value = self.numeric_value(value, name)
         if structural:
             if not _is_num(value):
                 raise self.unsupported(f"structural parameter {name} whose value depends on tunable parameters", [name])
@@ -354,6 +583,8 @@ class _Translator:
                 return bool(lv)
             if lk == "string":
                 return str(lv)
+            if lk == "enumeration":
+                return int(lv)  # an enumeration literal is its ordinal (Integer(E.first) = 1)
             raise self.unsupported(f"literal of kind {lk}")
         if kind == "coordinate":
             return self.coordinate(body, env)
@@ -373,13 +604,7 @@ class _Translator:
                 return _map(lambda x: (not x) if _is_num(x) else ca.logic_not(x), a)
             raise self.unsupported(f"unary operator '{op}'")
         if kind == "conditional":
-            ops = self.operand_list(i, body["operand_count"])
-            # (cond1, value1, cond2, value2, ..., else)
-            result = self.eval(ops[-1], env, no_event)
-            for k in range(len(ops) - 3, -1, -2):
-                cond = self.eval(ops[k], env, no_event)
-                result = _if_else(cond, self.eval(ops[k + 1], env, no_event), result)
-            return result
+            return self.conditional(self.operand_list(i, body["operand_count"]), env, no_event)
         if kind == "builtin":
             name = body["builtin"]
             ops = self.operand_list(i, body["operand_count"])
@@ -387,11 +612,21 @@ class _Translator:
             args = [self.eval(o, env, inner_no_event) for o in ops]
             return self.builtin(name, args, no_event, env)
         if kind == "call":
-            ops = self.operand_list(i, body["operand_count"])
+            # (a, b) = f(x): the calls of the later outputs name the first one as their owner
+            # and carry no operands of their own.
+            owner = body.get("owner", i)
+            if owner is not None and owner != i and body["operand_count"] == 0:
+                source = self.nodes[owner]["call"]
+                ops = self.operand_list(owner, source["operand_count"])
+            else:
+                ops = self.operand_list(i, body["operand_count"])
             args = [self.eval(o, env, no_event) for o in ops]
             if body.get("derivative") is not None:
                 raise self.unsupported("call of a function's derivative annotation")
-            return self.call(body["function"], body["output"], args)
+            return self.call(body["function"], body["output"], args, env.get("__guard__", True))
+        if kind == "runtime_quotient_owner":
+            args = [self.eval(body["lhs"], env, no_event), self.eval(body["rhs"], env, no_event)]
+            return self.integer_part(body["builtin"], args, not no_event and not env.get("__in_function__"))
         if kind == "index":
             base = self.eval(body["base"], env, no_event)
             start = self.subscript_at[i]
@@ -432,6 +667,37 @@ class _Translator:
             return f"{_SLOT_OPEN}{len(slots) - 1}{_SLOT_CLOSE}"
         raise self.unsupported(f"expression node kind '{kind}'")
 
+    def conditional(self, ops: list[int], env: dict[str, Any], no_event: bool) -> Value:
+        """``if c1 then v1 elseif c2 then v2 else v3``: (c1, v1, c2, v2, ..., else).
+
+        A branch is evaluated only where its condition may hold: a constant
+        condition selects one branch (the others, e.g. a call of a function
+        that asserts, are never translated); under a condition known only at
+        run time, the branch's function assertions are guarded by it.
+        """
+        conds: list[Value] = []
+        values: list[Value] = []
+        guard_before = env.get("__guard__", True)
+        reached: Value = True  # no earlier condition holds
+        for k in range(0, len(ops) - 1, 2):
+            cond = self.eval(ops[k], env, no_event)
+            if _is_num(cond) and not bool(cond):
+                continue
+            here = cond if _is_num(reached) and bool(reached) else _and(reached, cond)
+            values.append(self.eval(ops[k + 1], {**env, "__guard__": _and(guard_before, here)}, no_event))
+            conds.append(cond)
+            if _is_num(cond):
+                break  # constant true: the later branches are never taken
+            reached = _and(reached, _not(cond))
+        else:
+            if not (_is_num(reached) and not bool(reached)):
+                values.append(self.eval(ops[-1], {**env, "__guard__": _and(guard_before, reached)}, no_event))
+                conds.append(True)
+        result = values[-1]
+        for cond, value in zip(reversed(conds[:-1]), reversed(values[:-1])):
+            result = _if_else(cond, value, result)
+        return result
+
     def comprehension(self, domain: int, body: int, env: dict[str, Any], no_event: bool) -> Value:
         """An array constructor with iterators, ``{e for i in u, j in v}``.
 
@@ -466,11 +732,26 @@ class _Translator:
         if body == "time":
             return self.flat.time
         ck, cv = next(iter(body.items()))
-        if ck in ("state", "algebraic", "output"):
+        if ck in ("state", "algebraic", "output", "discrete_real", "discrete_value"):
             if self._building_parameters:
                 raise self.unsupported(f"parameter or start value that depends on the variable "
                                        f"{self.variables[cv]['name']}", [self.variables[cv]["name"]])
+            if cv in self.string_vars:
+                return self.string_value(cv)
             return self.var_values[cv]
+        if ck in ("pre_discrete_real", "pre_discrete_value"):
+            if cv in self.string_vars:
+                return self.string_value(cv)
+            return self.pre_values[cv]
+        if ck in ("pre_state", "pre_algebraic", "pre_output"):
+            # pre() of a continuous variable, read at an event: its value before the event's updates
+            return self.var_values[cv]
+        if ck == "condition":
+            return self.condition(cv, events=True)
+        if ck == "terminal":
+            return False  # terminal() holds only after the simulation, when nothing is evaluated any more
+        if ck == "delay":
+            raise self.unsupported("delay() (a time delay needs the solution's history, which the FMUs do not keep)")
         if ck in ("parameter", "constant"):
             return self.parameter_value(cv)
         if ck == "derivative":
@@ -491,6 +772,8 @@ class _Translator:
         raise self.unsupported(f"reference of kind '{ck}'")
 
     def binary(self, op: str, a: Value, b: Value, no_event: bool, env: dict[str, Any]) -> Value:
+        if op == "power" and isinstance(a, np.ndarray):
+            return self.matrix_power(a, b)
         if op in _BINARY:
             if isinstance(a, str) or isinstance(b, str):
                 return f"{a}{b}" if op == "add" else self._bad(op)
@@ -504,7 +787,15 @@ class _Translator:
                 _map(lambda x, y: self.add_crossing(x, y, op), a, b)
             compare = {"greater": lambda x, y: x > y, "greater_equal": lambda x, y: x >= y,
                        "less": lambda x, y: x < y, "less_equal": lambda x, y: x <= y}[op]
-            return _map(lambda x, y: compare(x, y) if _is_num(x) and _is_num(y) else compare(_mx(x), _mx(y)), a, b)
+            discrete = bool(env.get("__discrete__"))
+
+            def relation(x: Value, y: Value) -> Value:
+                if _is_num(x) and _is_num(y):
+                    return compare(x, y)
+                plain = compare(_mx(x), _mx(y))
+                return self.right_limit(plain, x, y, op) if discrete else plain
+
+            return _map(relation, a, b)
         if op in ("equal", "not_equal"):
             eq = (lambda x, y: x == y) if op == "equal" else (lambda x, y: x != y)
             return _map(lambda x, y: eq(x, y) if _is_num(x) and _is_num(y) else
@@ -517,8 +808,43 @@ class _Translator:
             return _map(logic, a, b)
         return self._bad(op)
 
+    def right_limit(self, plain: ca.MX, x: Value, y: Value, op: str) -> ca.MX:
+        """A relation read at an event as the value it takes right after the event.
+
+        The solver may locate a crossing exactly on its root (``time - 0.5``
+        at an output point 0.5, ``x - 0.55`` with ``x = time``), where ``x >
+        0.55`` still compares false although this is the event at which it
+        becomes true; restarted there, the solver sees no further sign change
+        and the when-clause never fires.  Where the crossing function ``g`` is
+        exactly zero, the direction in which it moves decides: ``rate`` is a
+        placeholder for dg/dt, which the event update fills in once the
+        derivatives are known (:attr:`FlatModel.rates`).
+        """
+        g = _mx(_fold(lambda p, q: p - q, x, y) if op in ("greater", "greater_equal")
+                else _fold(lambda p, q: q - p, x, y))
+        known = {str(v) for v in self.flat.known_symbols()}
+        if all(str(v) in known for v in ca.symvar(g)):
+            return plain  # changes at events only
+        rate = ca.MX.sym(f"__rate_{len(self.flat.rates)}")
+        self.flat.rates.append((rate, g))
+        return ca.if_else(ca.logic_and(g == 0, rate != 0), rate > 0, plain)
+
     def _bad(self, op: str) -> Value:
         raise self.unsupported(f"binary operator '{op}'")
+
+    def matrix_power(self, a: np.ndarray, n: Value) -> Value:
+        """``A^n`` of a square matrix: the identity for n = 0, else the n-fold matrix product (not elementwise)."""
+        if a.ndim != 2 or a.shape[0] != a.shape[1]:
+            raise self.unsupported(f"'^' of an array of shape {a.shape} (only a square matrix has a power; "
+                                   "use '.^' for elementwise powers)")
+        if isinstance(n, np.ndarray) or not _is_num(n) or float(n) != int(n) or int(n) < 0:
+            raise self.unsupported(f"matrix power A^{n} (the exponent must be a constant non-negative Integer)")
+        size = a.shape[0]
+        result: np.ndarray = np.array([[1.0 if r == c else 0.0 for c in range(size)] for r in range(size)],
+                                      dtype=object)
+        for _ in range(int(n)):
+            result = self.matmul(result, a)
+        return result
 
     def matmul(self, a: np.ndarray, b: np.ndarray) -> Value:
         if a.ndim == 1 and b.ndim == 1:
@@ -529,10 +855,13 @@ class _Translator:
 
     def add_crossing(self, x: Value, y: Value, origin: str) -> None:
         expr = _fold(lambda p, q: p - q, x, y)
-        if not _depends(expr) or all(self.flat.scalars.get(str(v)) is not None
-                                     and self.flat.scalars[str(v)].role in ("parameter", "dependent")
-                                     for v in ca.symvar(expr)):
-            return  # a relation of parameters only never switches during a run
+        if not _depends(expr):
+            return
+        fixed = {str(v) for v in self.flat.known_symbols()}
+        if all(str(v) in fixed or (self.flat.scalars.get(str(v)) is not None
+                                   and self.flat.scalars[str(v)].role in ("parameter", "dependent"))
+               for v in ca.symvar(expr)):
+            return  # a relation of parameters and discrete values never switches between events
         key = str(expr)
         if key in self.crossing_keys:
             return
@@ -557,6 +886,31 @@ class _Translator:
             if events:
                 _map(lambda x: self.add_crossing(x, 0.0, "sign"), args[0])
             return _map(lambda x: float(np.sign(x)) if _is_num(x) else ca.sign(x), args[0])
+        if name in _INTEGER_PARTS:
+            return self.integer_part(name, args, events)
+        if name == "outer_product":
+            a, b = (np.asarray(v, dtype=object).reshape(-1) for v in args)
+            return np.array([[_fold(lambda p, q: p * q, x, y) for y in b] for x in a], dtype=object)
+        if name == "diagonal":
+            v = np.asarray(args[0], dtype=object).reshape(-1)
+            return np.array([[v[r] if r == c else 0.0 for c in range(len(v))] for r in range(len(v))], dtype=object)
+        if name == "linspace":
+            x1, x2, n = args
+            if not _is_num(n) or int(n) < 2:
+                raise self.unsupported(f"linspace(x1, x2, n) with n = {n} (n must be a constant >= 2)")
+            k = int(n)
+            return np.array([_fold(lambda a, b: a + (b - a) * j / (k - 1), x1, x2) for j in range(k)], dtype=object)
+        if name == "skew":
+            x = np.asarray(args[0], dtype=object).reshape(-1)
+            return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]], dtype=object)
+        if name == "symmetric":
+            a = np.asarray(args[0], dtype=object)
+            return np.array([[a[min(r, c), max(r, c)] for c in range(a.shape[1])] for r in range(a.shape[0])],
+                            dtype=object)
+        if name == "ndims":
+            return int(np.asarray(args[0], dtype=object).ndim)
+        if name in ("integer_of_enumeration", "Integer", "enum_to_integer"):
+            return args[0]
         if name in ("min", "max"):
             pick = (ca.fmin if name == "min" else ca.fmax)
             pynum = (min if name == "min" else max)
@@ -615,6 +969,36 @@ class _Translator:
             raise self.unsupported("der() of an expression (only der of a variable is supported)")
         raise self.unsupported(f"built-in function '{name}'")
 
+    def integer_part(self, name: str, args: list[Value], events: bool) -> Value:
+        """floor, ceil, integer, div, mod, rem: discontinuous, so outside noEvent they are events.
+
+        The event indicator ``sin(pi*u)`` changes sign wherever the quotient
+        ``u`` crosses an integer, i.e. wherever the value jumps.
+        """
+        if name in ("div", "mod", "rem"):
+            x, y = args
+            u = _map(lambda p, q: _fold(lambda a, b: a / b, p, q), x, y)
+        else:
+            x, y, u = args[0], None, args[0]
+        if events:
+            _map(lambda v: None if _is_num(v) else self.add_crossing(ca.sin(np.pi * _mx(v)), 0.0, name), u)
+
+        def part(v: Value) -> Value:
+            if _is_num(v):
+                f = float(v)
+                return float(math.ceil(f) if name == "ceil" else math.trunc(f) if name in ("div", "rem")
+                             else math.floor(f))
+            if name == "ceil":
+                return ca.ceil(v)
+            if name in ("div", "rem"):
+                return ca.if_else(v >= 0, ca.floor(v), ca.ceil(v))
+            return ca.floor(v)
+
+        whole = _map(part, u)
+        if name in ("floor", "ceil", "integer", "div"):
+            return whole
+        return _map(lambda p, q, w: _fold(lambda a, b, c: a - c * b, p, q, w), x, y, whole)
+
     def concatenate(self, name: str, args: list[Value]) -> Value:
         """``cat(k, a, b, ...)`` and the matrix constructor ``[a, b; c, d]``.
 
@@ -664,7 +1048,7 @@ class _Translator:
         return out.copy() if isinstance(out, np.ndarray) else out
 
     # -------------------------------------------------------------- functions
-    def call(self, fi: int, output: int, args: list[Value]) -> Value:
+    def call(self, fi: int, output: int, args: list[Value], guard: Value = True) -> Value:
         fn = self.functions[fi]
         if fn.get("external"):
             raise self.unsupported(f"external function {fn['name']}")
@@ -675,7 +1059,7 @@ class _Translator:
             raise self.unsupported(f"call of {fn['name']} with {len(flat_args)} arguments for "
                                    f"{len(fn['parameters'])} inputs (default arguments are not supported)")
         slots: list[Value] = [0.0] * (len(fn["outputs"]) + len(fn["locals"]))
-        env = {"__args__": flat_args, "__values__": slots, "__in_function__": True}
+        env = {"__args__": flat_args, "__values__": slots, "__in_function__": True, "__guard__": guard}
         self.run_statements(fn, fn["statements"], env)
         return slots[output]
 
@@ -690,8 +1074,42 @@ class _Translator:
                 values = [self.eval(a["rhs"], env, True) for a in body["assignments"]]
                 for a, v in zip(body["assignments"], values):
                     env["__values__"][a["target"]] = v
+            elif kind == "for":
+                for binders in self.domain_bindings(body["domain"]):
+                    inner = dict(env)
+                    inner["__binders__"] = {**env.get("__binders__", {}), **binders}
+                    self.run_statements(fn, body["statements"], inner)
+            elif kind == "while":
+                self.run_while(fn, body, env)
+            elif kind == "assertion":
+                self.function_assertion(fn, body, env)
             else:
                 raise self.unsupported(f"statement '{kind}' in function {fn['name']}")
+
+    def function_assertion(self, fn: dict[str, Any], body: dict[str, Any], env: dict[str, Any]) -> None:
+        """assert() in a function: a model assertion, guarded by the conditions under which the call runs."""
+        holds = self.eval(body["condition"], env, True)
+        violated = _and(env.get("__guard__", True), _not(holds))
+        if _is_num(violated) and not bool(violated):
+            return
+        message, arguments = self.message(body["message"], env)
+        where = self.position((body.get("provenance") or {}).get("span"))
+        message = f"{message} (in function {fn['name']}{', ' + where if where else ''})"
+        level = "warning" if body.get("level") == "warning" else "error"
+        flag = ca.MX(1.0) if _is_num(violated) else ca.if_else(_mx(violated), 1.0, 0.0)
+        self.flat.assertions.append(Assertion(flag, message, arguments, level))
+
+    def run_while(self, fn: dict[str, Any], body: dict[str, Any], env: dict[str, Any]) -> None:
+        """A while-loop whose condition the translation can decide (it depends on constants only)."""
+        for _ in range(WHILE_LIMIT):
+            cond = self.eval(body["condition"], env, True)
+            if not _is_num(cond):
+                raise self.unsupported(f"while-loop in function {fn['name']} whose condition depends on the "
+                                       "model's variables (only loops over constants are unrolled)")
+            if not bool(cond):
+                return
+            self.run_statements(fn, body["statements"], env)
+        raise self.unsupported(f"while-loop in function {fn['name']} that runs more than {WHILE_LIMIT} times")
 
     # -------------------------------------------------------------- equations
     def add_residual(self, value: Value, origin: str) -> None:
@@ -728,6 +1146,7 @@ class _Translator:
     def build_equations(self) -> None:
         for k, op in enumerate(self.s["continuous_equation_operations"]):
             kind, body = next(iter(op.items()))
+            self.current_where = self.position((body.get("provenance") or {}).get("span"))
             if kind == "residual":
                 self.add_residual(self.eval(body["residual"], {}), self.where(body, f"equation {k + 1}"))
             elif kind == "structured" and body.get("scalar_view") == "RowMajorProjection":
@@ -755,16 +1174,37 @@ class _Translator:
                         self.add_residual(value, where)
             else:
                 raise self.unsupported(f"equation of kind '{kind}'")
+        self.current_where = ""
         for event in self.s.get("time_events", []):
             # Relations of time alone; an event indicator time - t_k finds them exactly.
             instant = event.get("instant") if isinstance(event, dict) else None
             if not instant:
                 raise self.unsupported(f"time event {event}")
             self.add_crossing(self.flat.time, instant["num"] / instant["den"], "time event")
-        for section in ("initialization_equation_operations", "discrete_real_equations", "clocks", "delays",
-                        "previous_values", "discrete_value_owners"):
+        from harness.fmu import hybrid
+
+        hybrid.build_owners(self)
+        hybrid.build_discrete_reals(self)
+        if any(o.get("sampled") for o in self.s.get("clock_ownerships", [])):
+            raise self.unsupported("clocked (synchronous) variables: sample(u, clock), Clock()")
+        unsupported = {
+            "initialization_equation_operations": "initial equations",
+            "delays": "delay()",
+            "previous_values": "previous() of a clocked variable",
+        }
+        for section, construct in unsupported.items():
             if self.s.get(section):
-                raise self.unsupported(f"{section.replace('_', ' ')} (not exported by the CasADi route)")
+                entry = self.s[section][0]
+                span = (entry.get("provenance") or {}).get("span") if isinstance(entry, dict) else None
+                if span is None and isinstance(entry, dict):
+                    inner = next(iter(entry.values()), None)
+                    span = (inner.get("provenance") or {}).get("span") if isinstance(inner, dict) else None
+                raise self.unsupported(construct, where=self.position(span))
+
+    def string_value(self, i: int) -> str:
+        from harness.fmu import hybrid
+
+        return hybrid.string_value(self, i)
 
     def where(self, body: dict[str, Any], fallback: str) -> str:
         """``file:line: source text`` of an equation, from Rumoca's provenance spans."""
@@ -778,21 +1218,55 @@ class _Translator:
             snippet = snippet[:77] + "..."
         return f"{fallback} ({path}:{line}: {snippet})"
 
-    def condition(self, c: int) -> Value:
+    def condition(self, c: int, events: bool = False) -> Value:
+        """The Boolean value of Rumoca's condition ``c``.
+
+        ``events``: a condition of the discrete part (a when-clause, a
+        discrete equation), evaluated at events: its relations become event
+        indicators and are read as right limits (see :meth:`binary`).  Without
+        it (an assert's guard), relations are plain comparisons.
+        """
         node = self.s["conditions"][c]["node"]
+        env: dict[str, Any] = {"__discrete__": True} if events else {}
         if node == "always":
             return True
+        if node == "initial":
+            self.flat.uses_initial = True
+            return self.flat.initial_flag
+        if node == "terminal":
+            return False  # terminal() holds only after the simulation, when nothing is evaluated any more
         ck, cv = next(iter(node.items()))
         if ck == "relation":
-            return self.eval(self.s["relations"][cv]["relation"]["expression"], {}, True)
+            return self.eval(self.s["relations"][cv]["relation"]["expression"], env, not events)
         if ck == "discrete":
-            return self.eval(cv, {}, True)
+            return self.eval(cv, env, not events)
+        if ck == "clock":
+            return self.sample_pulse(cv)
         if ck == "not":
-            inner = self.condition(cv)
+            inner = self.condition(cv, events)
             return (not inner) if _is_num(inner) else ca.logic_not(inner)
         if ck in ("and", "or"):
-            return self.binary(ck, self.condition(cv["lhs"]), self.condition(cv["rhs"]), True, {})
+            return self.binary(ck, self.condition(cv["lhs"], events), self.condition(cv["rhs"], events), True, {})
+        if ck == "any_rise":
+            # as a value (not a when's trigger): true while any of its parts holds
+            return self.binary("or", self.condition(cv["lhs"], events), self.condition(cv["rhs"], events), True, {})
         raise self.unsupported(f"event condition of kind '{ck}'")
+
+    def sample_pulse(self, k: int) -> ca.MX:
+        """``sample(start, interval)``: true during the event iteration at start + i*interval, else false."""
+        kind = self.s["clocks"][k].get("kind", {})
+        lattice = (kind.get("periodic") or {}).get("lattice") if isinstance(kind, dict) else None
+        if not lattice:
+            raise self.unsupported(f"clock of kind {kind} (only sample(start, interval) is exported)")
+        interval = lattice["period"]["num"] / lattice["period"]["den"]
+        start = lattice["phase"]["num"] / lattice["phase"]["den"]
+        if not interval > 0:
+            raise self.unsupported(f"sample(start, interval) with interval {interval} (it must be > 0)")
+        if (start, interval) not in self.flat.samples:
+            self.flat.samples.append((start, interval))
+        u = (self.flat.time - start) / interval
+        tick = ca.logic_and(ca.fabs(u - ca.floor(u + 0.5)) < SAMPLE_TOLERANCE, u > -SAMPLE_TOLERANCE)
+        return ca.logic_and(self.flat.event_flag > 0.5, tick)
 
     def relation_crossing(self, c: int) -> ca.MX:
         """The expression that becomes negative when condition ``c`` becomes true."""
@@ -809,8 +1283,8 @@ class _Translator:
             return _mx(_fold(lambda p, q: p - q, lhs, rhs))
         raise self.unsupported(f"when-condition with operator '{op}'")
 
-    def message(self, node: int) -> tuple[str, list[ca.MX]]:
-        env: dict[str, Any] = {}
+    def message(self, node: int, outer: dict[str, Any] | None = None) -> tuple[str, list[ca.MX]]:
+        env: dict[str, Any] = {k: v for k, v in (outer or {}).items() if k != "__string_args__"}
         v = self.eval(node, env, True)
         text = v if isinstance(v, str) else str(v)
         args = env.get("__string_args__", [])
@@ -820,6 +1294,8 @@ class _Translator:
         return text, args
 
     def build_events(self) -> None:
+        from harness.fmu import hybrid
+
         for action in self.s["event_actions"]:
             kind, body = next(iter(action["kind"].items()))
             if kind in ("assert", "warning"):
@@ -831,20 +1307,26 @@ class _Translator:
                     guard = (not holds) if _is_num(holds) else ca.logic_and(_mx(guard), ca.logic_not(holds))
                 msg, args = self.message(body["message"])
                 level = "error" if kind == "assert" else "warning"
+                at_end = self.s["conditions"][action["trigger"]]["node"] == "terminal"
                 if _is_num(guard):
                     if bool(guard):
-                        self.flat.assertions.append(Assertion(ca.MX(1.0), msg, args, level))
+                        self.flat.assertions.append(Assertion(ca.MX(1.0), msg, args, level, at_end))
                     continue
-                self.flat.assertions.append(Assertion(ca.if_else(guard, 1.0, 0.0), msg, args, level))
+                self.flat.assertions.append(Assertion(ca.if_else(guard, 1.0, 0.0), msg, args, level, at_end))
             elif kind == "reinitialize":
                 var = self.variables[body["state"]]
                 if self.shape(var):
                     raise self.unsupported(f"reinit of the array state {var['name']}", [var["name"]])
-                value = _mx(self.eval(body["value"], {}, True))
-                self.flat.reinits.append(Reinit(self.relation_crossing(action["trigger"]), var["name"], value))
-            else:
+                value = _mx(self.eval(body["value"], {"__discrete__": True}, True))
+                trigger = hybrid.trigger_of(self, action["trigger"])
+                try:
+                    crossing: ca.MX | None = self.relation_crossing(action["trigger"])
+                except UnsupportedConstructError:
+                    crossing = None  # not a single relation: only the compiled route's event update handles it
+                self.flat.reinits.append(Reinit(crossing, var["name"], value, trigger))
+            elif not hybrid.build_actions(self, action, kind, body):
                 raise self.unsupported(f"event action '{kind}'")
-        for section in ("model_event_transactions", "clock_ownerships", "terminals"):
+        for section in ("model_event_transactions",):
             if self.s.get(section):
                 raise self.unsupported(f"{section.replace('_', ' ')}")
 
@@ -858,4 +1340,5 @@ def translate(dae: dict[str, Any], model: str) -> FlatModel:
     return tr.flat
 
 
-__all__ = ["FlatModel", "Scalar", "ZeroCrossing", "Reinit", "Assertion", "translate"]
+__all__ = ["FlatModel", "Scalar", "ZeroCrossing", "Reinit", "Assertion", "Discrete", "Branch", "Trigger", "WhenAtom",
+           "Terminate", "translate"]

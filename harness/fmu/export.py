@@ -70,7 +70,20 @@ class BuildInfo:
 
 
 def model_identifier(model: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_]", "_", model)
+    """The FMU's modelIdentifier (a C name, and a CasADi function name: a letter first, no '__').
+
+    ``A.B.C`` becomes ``A_B_C``; a name that needs more than that (quoted
+    identifiers such as ``'x y'``, underscores that would run together) is
+    cleaned up and gets a hash of the full name, so that two models never
+    share an identifier.
+    """
+    plain = model.replace(".", "_")
+    if re.fullmatch(r"[A-Za-z](?:_?[A-Za-z0-9])*", plain):
+        return plain
+    cleaned = re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9]", "_", model)).strip("_")
+    if not cleaned or not cleaned[0].isalpha():
+        cleaned = "m_" + cleaned if cleaned else "m"
+    return f"{cleaned}_{hashlib.sha256(model.encode()).hexdigest()[:8]}"
 
 
 def _versions() -> str:
@@ -136,9 +149,21 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
         dae.eq(target, next(resolved))
     for name in em.aliases:
         dae.eq(flat.scalars[name].symbol, next(resolved))
-    for _ in flat.zero_crossings:
-        dae.when(next(resolved) < 0, [])
+    known = {p.name for p in flat.of_role("parameter")}
+    crossings = [next(resolved) for _ in flat.zero_crossings]
     conditions = [next(resolved) for _ in flat.reinits]
+    n_indicators = 0
+    for crossing in crossings:
+        # A relation that substitution left constant, or a function of the parameters only,
+        # never switches during a run (and CasADi cannot parse it as a zero crossing).
+        if crossing.is_constant() or all(str(v) in known for v in ca.symvar(crossing)):
+            continue
+        # The relation of a reinit's when-condition has its own indicator below: a duplicate
+        # would compete with it for CasADi's event (it fires the most negative one only).
+        if any(ca.is_equal(crossing, c, 50) for c in conditions):
+            continue
+        dae.when(crossing < 0, [])
+        n_indicators += 1
     values = [next(resolved) for _ in flat.reinits]
     for r, cond, value in zip(flat.reinits, conditions, values):
         dae.when(cond < 0, [dae.reinit(r.state, value)])
@@ -151,7 +176,8 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
         dae.eq(sym, violated[k])
         for j in range(len(a.arguments)):
             dae.eq(dae.add(f"__assert_{k}_{j}", "output", "continuous", {}), arguments[(k, j)])
-        messages.append({"message": a.message, "arguments": len(a.arguments), "level": a.level})
+        messages.append({"message": a.message, "arguments": len(a.arguments), "level": a.level,
+                         "at_end": a.at_end})
     residual_names = []
     for k, (names, _) in enumerate(em.nonlinear_residuals):
         sym = dae.add(f"__residual_{k}", "output", "continuous", {"description": f"Newton residual of {names}"})
@@ -172,7 +198,7 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
         "start_values": start_fn.serialize(),
         "counts": {
             "states": len(em.states),
-            "event_indicators": len(flat.zero_crossings) + len(flat.reinits),
+            "event_indicators": n_indicators + len(flat.reinits),
             "nonlinear_blocks": sum(1 for b in em.blocks if not b.linear),
             "equations": len(em.assignments),
         },
@@ -257,10 +283,11 @@ def _rewrite_zip(path: Path, replacements: dict[str, bytes]) -> None:
     tmp.replace(path)
 
 
-def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) -> BuildInfo:
-    """Translate, causalize, generate, compile and pack one model into ``out``."""
+def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions,
+                 flat: FlatModel | None = None) -> BuildInfo:
+    """Translate (unless ``flat`` is the translation already), causalize, generate, compile and pack into ``out``."""
     t0 = time.perf_counter()
-    flat = translate(dae_json, model)
+    flat = flat if flat is not None else translate(dae_json, model)
     em = causalize(flat)
     identifier = model_identifier(model)
     dae, resource = build_dae_builder(em, identifier)

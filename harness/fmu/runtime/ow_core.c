@@ -90,6 +90,10 @@ static void defaults(ow_instance* inst) {
     inst->tolerance = M.start[M.vr_tolerance];
     inst->cache_valid = 0;
     inst->out_valid = 0;
+    inst->next_event_time = INFINITY;
+    inst->init_pending = 0;
+    inst->terminated = 0;
+    inst->end_checked = 0;
     inst->mode = OW_INSTANTIATED;
 }
 
@@ -107,9 +111,9 @@ ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, 
     inst->q = zeros((size_t)M.n_q);
     inst->xdot = zeros(nx);
     inst->z = zeros((size_t)M.n_event_indicators);
-    inst->d = zeros((size_t)M.n_discrete);
     inst->d_new = zeros((size_t)M.n_discrete);
     inst->x_new = zeros(nx);
+    inst->start_buf = zeros(nx + (size_t)M.n_discrete);
     inst->cache_x = zeros(nx);
     inst->jac_nz = zeros((size_t)jac_nnz());
     ow_int a = 0, r = 0, i = 0, w = 0;
@@ -124,7 +128,7 @@ ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, 
     inst->res = calloc((size_t)r + 1, sizeof(double*));
     inst->iw = calloc((size_t)i + 1, sizeof(ow_int));
     inst->w = zeros((size_t)w);
-    if (!inst->name || !inst->v || !inst->set_by_user || !inst->warned || !inst->q || !inst->xdot || !inst->z || !inst->d ||
+    if (!inst->name || !inst->v || !inst->set_by_user || !inst->warned || !inst->q || !inst->xdot || !inst->z || !inst->start_buf ||
         !inst->d_new || !inst->x_new || !inst->cache_x || !inst->jac_nz || !inst->arg || !inst->res ||
         !inst->iw || !inst->w) {
         ow_free(inst);
@@ -157,7 +161,7 @@ void ow_free(ow_instance* inst) {
     free(inst->q);
     free(inst->xdot);
     free(inst->z);
-    free(inst->d);
+    free(inst->start_buf);
     free(inst->d_new);
     free(inst->x_new);
     free(inst->cache_x);
@@ -185,21 +189,29 @@ static int finite_all(const double* a, int n) {
     return 1;
 }
 
-/* q from the parameters; before the run starts, also the start values that
- * depend on them (unless the importer set the state itself). */
-static void evaluate_parameters(ow_instance* inst) {
+static double* discrete(ow_instance* inst) { return inst->v + M.discrete_offset; }
+
+/* q from the parameters and the discrete memory d (v + 1 holds both, in a row). */
+static void evaluate_q(ow_instance* inst) {
     inst->arg[0] = inst->v + 1;
     inst->res[0] = inst->q;
     ow_pre(inst->arg, inst->res, inst->iw, inst->w, 0);
-    if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) {
-        inst->arg[0] = inst->v + 1;
-        inst->res[0] = inst->x_new;
-        ow_start(inst->arg, inst->res, inst->iw, inst->w, 0);
-        for (int i = 0; i < M.n_states; i++)
-            if (!inst->set_by_user[M.state_offset + i]) states(inst)[i] = inst->x_new[i];
-    }
     inst->cache_valid = 0;
     inst->out_valid = 0;
+}
+
+/* q; before the run starts, also the start values that depend on the
+ * parameters (a state the importer set keeps its value). */
+static void evaluate_parameters(ow_instance* inst) {
+    if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) {
+        inst->arg[0] = inst->v + 1;
+        inst->res[0] = inst->start_buf;
+        ow_start(inst->arg, inst->res, inst->iw, inst->w, 0);
+        for (int i = 0; i < M.n_states; i++)
+            if (!inst->set_by_user[M.state_offset + i]) states(inst)[i] = inst->start_buf[i];
+        if (M.n_discrete) memcpy(discrete(inst), inst->start_buf + M.n_states, sizeof(double) * M.n_discrete);
+    }
+    evaluate_q(inst);
 }
 
 /* Derivatives and event indicators at (t, x), shared by the solver's
@@ -257,10 +269,37 @@ static void format_assertion(ow_instance* inst, const ow_assertion* a, char* out
     out[n] = 0;
 }
 
-/* The model's assert() statements, its Newton residuals and the states'
- * finiteness at the current point: an error names the time and the cause; a
- * warning-level assertion is logged once and the simulation goes on. */
-static ow_status check_point(ow_instance* inst) {
+/* NaN or infinity in the states and discrete values (and, with_outputs, in
+ * every variable ow_out computes): an error naming the model, the time and
+ * the variables, e.g. after sqrt or log of an invalid argument. */
+static ow_status check_finite(ow_instance* inst, int with_outputs) {
+    if (with_outputs) evaluate_outputs(inst);
+    int ranges[3][2] = {{M.discrete_offset, M.discrete_offset + M.n_discrete},
+                        {M.state_offset, M.state_offset + M.n_states},
+                        {M.out_offset, with_outputs ? M.out_offset + M.n_out : M.out_offset}};
+    char text[1200];
+    size_t n = 0;
+    int bad = 0;
+    for (int pass = 0; pass < 2 && !bad; pass++) {  /* internal variables (__...) only if nothing else */
+        for (int r = 0; r < 3; r++) {
+            for (int k = ranges[r][0]; k < ranges[r][1]; k++) {
+                if (isfinite(inst->v[k]) || (pass == 0) == (strncmp(M.names[k], "__", 2) == 0)) continue;
+                if (bad < 5 && n + 1 < sizeof text)
+                    n += (size_t)snprintf(text + n, sizeof text - n, "%s%s = %g", bad ? ", " : "", M.names[k],
+                                          inst->v[k]);
+                if (n >= sizeof text) n = sizeof text - 1;
+                bad++;
+            }
+        }
+    }
+    if (!bad) return OW_OK;
+    return ow_fail(inst, "%s: %d variable(s) not finite at t = %.9g: %s%s (an invalid argument of sqrt, log, "
+                   "asin, ..., a division by zero, or an unstable solution)", M.model_name, bad, inst->t, text,
+                   bad > 5 ? ", ..." : "");
+}
+
+/* The model's assert() statements (with end: also those of 'when terminal()'). */
+static ow_status check_assertions(ow_instance* inst, int end) {
     if (!inst->out_valid && M.n_monitors) {
         inst->arg[0] = &inst->t;
         inst->arg[1] = states(inst);
@@ -273,6 +312,7 @@ static ow_status check_point(ow_instance* inst) {
     int failed = 0;
     for (int k = 0; k < M.n_assertions; k++) {
         const ow_assertion* a = &M.assertions[k];
+        if (a->at_end && !end) continue;
         if (inst->v[a->flag_vr] > 0.5) {
             char one[1024];
             format_assertion(inst, a, one, sizeof one);
@@ -289,17 +329,22 @@ static ow_status check_point(ow_instance* inst) {
         }
     }
     if (failed) return ow_fail(inst, "%s: assertion failed at t = %.9g: %s", M.model_name, inst->t, text);
+    return OW_OK;
+}
+
+/* The assertions, the Newton residuals and the finiteness of states and discrete values at the
+ * current point: an error names the time and the cause; a warning-level assertion is logged
+ * once and the simulation goes on. */
+static ow_status check_point(ow_instance* inst) {
+    ow_status s = check_assertions(inst, 0);
+    if (s != OW_OK) return s;
     for (int k = 0; k < M.n_residuals; k++) {
         double r = fabs(inst->v[M.residuals[k].vr]);
         if (!(r <= M.newton_residual_limit))
             return ow_fail(inst, "%s: the Newton iteration for %s did not converge at t = %.9g (residual %.3g)",
                            M.model_name, M.residuals[k].unknowns, inst->t, r);
     }
-    for (int i = 0; i < M.n_states; i++)
-        if (!isfinite(states(inst)[i]))
-            return ow_fail(inst, "%s: the state %s is not finite (%g) at t = %.9g", M.model_name, M.state_names[i],
-                           states(inst)[i], inst->t);
-    return OW_OK;
+    return check_finite(inst, 0);
 }
 
 /* --------------------------------------------------------------- set / get */
@@ -323,7 +368,8 @@ ow_status ow_get_real(ow_instance* inst, const unsigned int vr[], size_t n, doub
 ow_status ow_set_real(ow_instance* inst, const unsigned int vr[], size_t n, const double values[]) {
     for (size_t i = 0; i < n; i++) {
         int k = (int)vr[i];
-        int is_parameter = k >= 1 && k < M.state_offset;
+        int is_discrete = k >= M.discrete_offset && k < M.discrete_offset + M.n_discrete;
+        int is_parameter = k >= 1 && k < M.state_offset && !is_discrete;
         int is_state = k >= M.state_offset && k < M.state_offset + M.n_states;
         if (!is_parameter && !is_state)
             return ow_fail(inst, "%s: the variable with value reference %d cannot be set (it is computed)",
@@ -339,8 +385,14 @@ ow_status ow_set_real(ow_instance* inst, const unsigned int vr[], size_t n, cons
     return OW_OK;
 }
 
+/* Integer variables (also enumerations) and the solver statistics after the last Float64. */
 ow_status ow_get_integer(ow_instance* inst, const unsigned int vr[], size_t n, int values[]) {
     for (size_t i = 0; i < n; i++) {
+        if (vr[i] < (unsigned)M.n_real && M.types[vr[i]] == OW_TYPE_INTEGER) {
+            if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) evaluate_parameters(inst);
+            values[i] = (int)llround(inst->v[vr[i]]);
+            continue;
+        }
         int k = (int)vr[i] - M.n_real;
         if (k < 0 || k >= OW_N_STATS)
             return ow_fail(inst, "%s: no Integer variable with value reference %u", M.model_name, vr[i]);
@@ -353,6 +405,16 @@ ow_status ow_get_integer(ow_instance* inst, const unsigned int vr[], size_t n, i
             s += live;
         }
         values[i] = s > 2147483647LL ? 2147483647 : (int)s;
+    }
+    return OW_OK;
+}
+
+ow_status ow_get_boolean(ow_instance* inst, const unsigned int vr[], size_t n, int values[]) {
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] >= (unsigned)M.n_real || M.types[vr[i]] != OW_TYPE_BOOLEAN)
+            return ow_fail(inst, "%s: no Boolean variable with value reference %u", M.model_name, vr[i]);
+        if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) evaluate_parameters(inst);
+        values[i] = inst->v[vr[i]] > 0.5;
     }
     return OW_OK;
 }
@@ -382,6 +444,8 @@ ow_status ow_enter_initialization(ow_instance* inst) {
 
 static ow_status start_solver(ow_instance* inst);
 
+static ow_status event_iteration(ow_instance* inst, int initial, int* states_changed);
+
 ow_status ow_exit_initialization(ow_instance* inst) {
     double tol = inst->v[M.vr_tolerance], hmax = inst->v[M.vr_max_step];
     if (!(tol > 0) || !isfinite(tol))
@@ -391,20 +455,18 @@ ow_status ow_exit_initialization(ow_instance* inst) {
         return ow_fail(inst, "%s: solver.maxStep = %g is invalid: the maximum step must be > 0", M.model_name, hmax);
     inst->tolerance = tol;
     evaluate_parameters(inst);
-    /* No when-clause fires at initialisation: the discrete values start as
-     * the conditions hold at the start point (d_pre = 1 blocks every edge). */
-    for (int k = 0; k < M.n_discrete; k++) inst->d[k] = 1.0;
-    inst->arg[0] = &inst->t;
-    inst->arg[1] = states(inst);
-    inst->arg[2] = inst->q;
-    inst->arg[3] = inst->d;
-    inst->res[0] = inst->x_new;
-    inst->res[1] = inst->d_new;
-    ow_update(inst->arg, inst->res, inst->iw, inst->w, 0);
-    if (M.n_discrete) memcpy(inst->d, inst->d_new, sizeof(double) * M.n_discrete);
+    /* The initial event iteration: initial() is true, the when-clauses whose
+     * condition holds initial() or a sample() instant may fire, no other (their
+     * condition memory starts true, see harness/fmu/update.py). */
+    int jumped = 0;
+    ow_status s = event_iteration(inst, 1, &jumped);
+    if (s != OW_OK) return s;
     inst->mode = inst->co_simulation ? OW_STEP : OW_EVENT;
+    /* Model Exchange: the importer's first updateDiscreteStates completes this iteration. */
+    inst->init_pending = !inst->co_simulation;
     inst->out_valid = 0;
-    ow_status s = check_point(inst);
+    s = check_point(inst);
+    if (s == OW_OK) s = check_finite(inst, 1);
     if (s != OW_OK) return s;
     if (inst->co_simulation) return start_solver(inst);
     return OW_OK;
@@ -412,34 +474,98 @@ ow_status ow_exit_initialization(ow_instance* inst) {
 
 /* ------------------------------------------------------------ event update */
 
-ow_status ow_update_discrete(ow_instance* inst, int* again, int* states_changed) {
+/* One pass of ow_update: the new discrete values and states from the held ones.
+ * *changed: d changed (then q is recomputed for the next pass). */
+static void update_pass(ow_instance* inst, int* changed, int* states_changed) {
     inst->arg[0] = &inst->t;
     inst->arg[1] = states(inst);
     inst->arg[2] = inst->q;
-    inst->arg[3] = inst->d;
+    inst->arg[3] = discrete(inst);
     inst->res[0] = inst->x_new;
     inst->res[1] = inst->d_new;
+    inst->res[2] = &inst->next_event_time;
     ow_update(inst->arg, inst->res, inst->iw, inst->w, 0);
     *states_changed = M.n_states && memcmp(inst->x_new, states(inst), sizeof(double) * M.n_states) != 0;
     if (*states_changed) memcpy(states(inst), inst->x_new, sizeof(double) * M.n_states);
-    *again = M.n_discrete && memcmp(inst->d_new, inst->d, sizeof(double) * M.n_discrete) != 0;
-    if (*again) memcpy(inst->d, inst->d_new, sizeof(double) * M.n_discrete);
+    *changed = M.n_discrete && memcmp(inst->d_new, discrete(inst), sizeof(double) * M.n_discrete) != 0;
+    if (*changed) memcpy(discrete(inst), inst->d_new, sizeof(double) * M.n_discrete);
+    if (*changed || *states_changed) evaluate_q(inst);
+}
+
+/* Passes until nothing changes any more; the error names what kept changing. */
+static ow_status settle(ow_instance* inst, int* states_changed) {
+    for (int pass = 0; pass < OW_MAX_EVENT_ITERATIONS; pass++) {
+        int changed = 0, jumped = 0;
+        update_pass(inst, &changed, &jumped);
+        *states_changed |= jumped;
+        if (!changed && !jumped) return OW_OK;
+    }
+    /* One more pass, to name what changes in it (start_buf is free after initialisation). */
+    double* before = inst->start_buf;
+    memcpy(before, discrete(inst), sizeof(double) * M.n_discrete);
+    int changed = 0, jumped = 0;
+    update_pass(inst, &changed, &jumped);
+    char text[600];
+    size_t n = 0;
+    for (int k = 0; k < M.n_discrete && n + 1 < sizeof text; k++)
+        if (before[k] != discrete(inst)[k])
+            n += (size_t)snprintf(text + n, sizeof text - n, " %s", M.names[M.discrete_offset + k]);
+    return ow_fail(inst, "%s: the event iteration at t = %.9g did not settle after %d passes (still changing:%s)",
+                   M.model_name, inst->t, OW_MAX_EVENT_ITERATIONS, n ? text : " the states after reinit");
+}
+
+/* The whole event iteration at the current time: with __event = 1 (sample()
+ * instants are true), then with __event = 0, so that the memory of the
+ * when-conditions holds their values between events; then the asserts. */
+static ow_status event_iteration(ow_instance* inst, int initial, int* states_changed) {
+    *states_changed = 0;
+    if (M.n_discrete == 0) return OW_OK;
+    double* d = discrete(inst);
+    d[OW_D_INITIAL] = initial ? 1.0 : 0.0;
+    d[OW_D_EVENT] = 1.0;
+    evaluate_q(inst);
+    ow_status s = settle(inst, states_changed);
+    if (s != OW_OK) return s;
+    d[OW_D_INITIAL] = 0.0;
+    d[OW_D_EVENT] = 0.0;
+    evaluate_q(inst);
+    s = settle(inst, states_changed);
+    if (s != OW_OK) return s;
     inst->cache_valid = 0;
     inst->out_valid = 0;
+    int fired = (int)llround(d[M.n_discrete - 1]);
+    if (fired > 0 && !inst->terminated) {
+        inst->terminated = 1;
+        ow_logf(inst, OW_OK, "logEvents", "terminate() at t = %.17g: %s", inst->t,
+                fired <= M.n_terminates ? M.terminate_messages[fired - 1] : "");
+        return ow_check_end(inst);
+    }
     return OW_OK;
 }
 
-/* The whole event iteration at the current time; returns whether states jumped. */
-static ow_status event_iteration(ow_instance* inst, int* states_changed) {
+ow_status ow_check_end(ow_instance* inst) {
+    if (inst->end_checked || inst->mode == OW_FAILED || inst->mode == OW_INSTANTIATED) return OW_OK;
+    inst->end_checked = 1;
+    inst->out_valid = 0;
+    return check_assertions(inst, 1);
+}
+
+ow_status ow_update_discrete(ow_instance* inst, int* again, int* states_changed, int* terminate,
+                             int* next_time_defined, double* next_time) {
+    ow_status s = OW_OK;
     *states_changed = 0;
-    for (int pass = 0; pass < OW_MAX_EVENT_ITERATIONS; pass++) {
-        int again = 0, changed = 0;
-        ow_update_discrete(inst, &again, &changed);
-        *states_changed |= changed;
-        if (!again) return OW_OK;
+    if (inst->init_pending) {
+        inst->init_pending = 0;  /* done in exitInitializationMode */
+    } else {
+        s = event_iteration(inst, 0, states_changed);
+        if (s == OW_OK) s = check_point(inst);
+        if (s == OW_OK) s = check_finite(inst, 1);
     }
-    return ow_fail(inst, "%s: the event iteration at t = %.9g did not settle after %d passes", M.model_name, inst->t,
-                   OW_MAX_EVENT_ITERATIONS);
+    *again = 0;
+    *terminate = inst->terminated;
+    *next_time_defined = isfinite(inst->next_event_time) && !inst->terminated;
+    *next_time = *next_time_defined ? inst->next_event_time : 0.0;
+    return s;
 }
 
 /* ---------------------------------------------------------- Model Exchange */
@@ -640,29 +766,43 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
     /* No stop time at the communication point: the model has no inputs, so
      * CVODE may step past it and return the interpolated solution there,
      * instead of cutting its step at every output point.  Only the
-     * experiment's stop time bounds it. */
-    while (inst->t < t_end - 1e-13 * fmax(1.0, fabs(t_end))) {
+     * experiment's stop time and the next sample() instant bound it. */
+    if (inst->terminated) return OW_OK;  /* terminate() fired: the simulation is over */
+    double eps = 1e-13 * fmax(1.0, fabs(t_end));
+    while (inst->t < t_end - eps) {
         realtype t_reached = inst->t;
         inst->solver_message[0] = 0;
-        int flag = CVode(inst->cvode, t_end, (N_Vector)inst->y, &t_reached, CV_NORMAL);
+        double target = t_end;
+        int time_event = isfinite(inst->next_event_time) && inst->next_event_time <= t_end + eps &&
+                         inst->next_event_time > inst->t;
+        if (time_event) {
+            target = inst->next_event_time;
+            int f = CVodeSetStopTime(inst->cvode, target);
+            if (f < 0) return solver_flag(inst, f, "CVodeSetStopTime");
+        }
+        int flag = CVode(inst->cvode, target, (N_Vector)inst->y, &t_reached, CV_NORMAL);
         if (flag < 0) {
             inst->t = t_reached;
             return solver_flag(inst, flag, "CVode");
         }
-        inst->t = t_reached;
+        int at_time_event = time_event && flag != CV_ROOT_RETURN && t_reached >= target - eps;
+        inst->t = at_time_event ? target : t_reached;
         if (M.n_states) memcpy(states(inst), solution(inst), sizeof(double) * M.n_states);
         inst->cache_valid = 0;
         inst->out_valid = 0;
-        if (flag == CV_ROOT_RETURN) {
+        if (flag == CV_ROOT_RETURN || at_time_event) {
             inst->stats[OW_STAT_EVENTS]++;
-            if (inst->log_events) ow_logf(inst, OW_OK, "logEvents", "state event at t = %.17g", inst->t);
+            if (inst->log_events)
+                ow_logf(inst, OW_OK, "logEvents", "%s event at t = %.17g", at_time_event ? "time" : "state", inst->t);
             ow_status s = check_point(inst);  /* left limit */
             if (s != OW_OK) return s;
             int jumped = 0;
-            s = event_iteration(inst, &jumped);
+            s = event_iteration(inst, 0, &jumped);
             if (s != OW_OK) return s;
             s = check_point(inst);
+            if (s == OW_OK) s = check_finite(inst, 1);
             if (s != OW_OK) return s;
+            if (inst->terminated) return OW_OK;  /* ends at this event, inst->t */
             s = restart_solver(inst);
             if (s != OW_OK) return s;
         } else {
@@ -671,5 +811,9 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
     }
     inst->t = t_end;
     inst->out_valid = 0;
-    return check_point(inst);
+    ow_status s = check_point(inst);
+    if (s == OW_OK) s = check_finite(inst, 1);
+    if (s == OW_OK && inst->stop_time_defined && t_end >= inst->stop_time - 1e-12 * fmax(1.0, fabs(inst->stop_time)))
+        s = ow_check_end(inst);
+    return s;
 }

@@ -35,9 +35,13 @@ typedef struct ow_instance {
     double* q;                 /* parametric subexpressions, valid from initialisation on */
     double* xdot;
     double* z;
-    double* d;                 /* discrete values of the event iteration (pre values between events) */
-    double* d_new;
+    double* d_new;             /* the discrete memory after one pass of ow_update (d itself is in v) */
     double* x_new;
+    double* start_buf;         /* ow_start's (x0, d0) */
+    double next_event_time;    /* next sample() instant (+inf: none) */
+    int init_pending;          /* Model Exchange: the initial event iteration is still to be run */
+    int terminated;            /* a terminate() fired */
+    int end_checked;           /* the assertions of 'when terminal()' have been checked */
     double* jac_nz;
     double* cache_x;
     double cache_t;
@@ -90,8 +94,14 @@ ow_status ow_get_derivatives(ow_instance* inst, double dx[], size_t n);
 ow_status ow_get_event_indicators(ow_instance* inst, double z[], size_t n);
 ow_status ow_get_nominals(ow_instance* inst, double nominals[], size_t n);
 ow_status ow_completed_step(ow_instance* inst, int* enter_event_mode, int* terminate);
-/* One pass of the event iteration: *again when the discrete values changed. */
-ow_status ow_update_discrete(ow_instance* inst, int* again, int* states_changed);
+/* The event iteration at the current time, until the discrete values settle (FMI's
+ * updateDiscreteStates does it all in one call: *again is always 0). */
+ow_status ow_update_discrete(ow_instance* inst, int* again, int* states_changed, int* terminate,
+                             int* next_time_defined, double* next_time);
+ow_status ow_get_boolean(ow_instance* inst, const unsigned int vr[], size_t n, int values[]);
+
+/* The assertions of 'when terminal()', once, when the simulation ends (stop time, terminate(), Terminate). */
+ow_status ow_check_end(ow_instance* inst);
 
 /* Co-Simulation: integrate from the current time by h with CVODE, events included. */
 ow_status ow_do_step(ow_instance* inst, double t_current, double h);

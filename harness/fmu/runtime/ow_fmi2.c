@@ -102,8 +102,9 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
 
 fmi2Status fmi2Terminate(fmi2Component c) {
     if (!c) return fmi2Error;
-    INST->mode = OW_TERMINATED;
-    return fmi2OK;
+    ow_status s = ow_check_end(INST);  /* the assertions of 'when terminal()' */
+    if (INST->mode != OW_FAILED) INST->mode = OW_TERMINATED;
+    return (fmi2Status)s;
 }
 
 fmi2Status fmi2Reset(fmi2Component c) {
@@ -122,10 +123,8 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
-    (void)vr;
-    (void)value;
     GUARD("fmi2GetBoolean");
-    return nvr ? (fmi2Status)ow_fail(INST, "%s: the model has no Boolean variables", M.model_name) : fmi2OK;
+    return (fmi2Status)ow_get_boolean(INST, vr, nvr, value);
 }
 
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
@@ -144,14 +143,16 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     (void)vr;
     (void)value;
     GUARD("fmi2SetInteger");
-    return nvr ? (fmi2Status)ow_fail(INST, "%s: the solver statistics cannot be set", M.model_name) : fmi2OK;
+    return nvr ? (fmi2Status)ow_fail(INST, "%s: Integer variables are computed (discrete variables, solver "
+                                       "statistics) and cannot be set", M.model_name) : fmi2OK;
 }
 
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
     (void)vr;
     (void)value;
     GUARD("fmi2SetBoolean");
-    return nvr ? (fmi2Status)ow_fail(INST, "%s: the model has no Boolean variables", M.model_name) : fmi2OK;
+    return nvr ? (fmi2Status)ow_fail(INST, "%s: Boolean variables are computed and cannot be set", M.model_name)
+               : fmi2OK;
 }
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
@@ -196,14 +197,15 @@ fmi2Status fmi2EnterEventMode(fmi2Component c) {
 
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
     GUARD("fmi2NewDiscreteStates");
-    int again = 0, changed = 0;
-    ow_status s = ow_update_discrete(INST, &again, &changed);
+    int again = 0, changed = 0, stop = 0, defined = 0;
+    double next = 0.0;
+    ow_status s = ow_update_discrete(INST, &again, &changed, &stop, &defined, &next);
     info->newDiscreteStatesNeeded = again;
-    info->terminateSimulation = fmi2False;
+    info->terminateSimulation = stop;
     info->nominalsOfContinuousStatesChanged = fmi2False;
     info->valuesOfContinuousStatesChanged = changed;
-    info->nextEventTimeDefined = fmi2False;
-    info->nextEventTime = 0.0;
+    info->nextEventTimeDefined = defined;
+    info->nextEventTime = next;
     return (fmi2Status)s;
 }
 
@@ -273,7 +275,9 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetPrior) {
     (void)noSetPrior;
     GUARD("fmi2DoStep");
-    return (fmi2Status)ow_do_step(INST, t, h);
+    ow_status s = ow_do_step(INST, t, h);
+    /* terminate() ended the simulation inside the step: fmi2Discard, and fmi2Terminated says why */
+    return s == OW_OK && INST->terminated ? fmi2Discard : (fmi2Status)s;
 }
 
 fmi2Status fmi2CancelStep(fmi2Component c) { UNSUPPORTED("fmi2CancelStep") }
@@ -292,7 +296,11 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Int
     (void)s; (void)value; UNSUPPORTED("fmi2GetIntegerStatus")
 }
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
-    (void)s; (void)value; UNSUPPORTED("fmi2GetBooleanStatus")
+    if (c && s == fmi2Terminated) {
+        *value = INST->terminated ? fmi2True : fmi2False;
+        return fmi2OK;
+    }
+    (void)value; UNSUPPORTED("fmi2GetBooleanStatus")
 }
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String* value) {
     (void)s; (void)value; UNSUPPORTED("fmi2GetStringStatus")

@@ -120,8 +120,9 @@ fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
 
 fmi3Status fmi3Terminate(fmi3Instance instance) {
     if (!instance) return fmi3Error;
-    INST->mode = OW_TERMINATED;
-    return fmi3OK;
+    ow_status s = ow_check_end(INST);  /* the assertions of 'when terminal()' */
+    if (INST->mode != OW_FAILED) INST->mode = OW_TERMINATED;
+    return (fmi3Status)s;
 }
 
 fmi3Status fmi3Reset(fmi3Instance instance) {
@@ -150,6 +151,19 @@ fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vr[], si
     return (fmi3Status)ow_get_integer(INST, vr, nvr, values);
 }
 
+fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, fmi3Boolean values[],
+                          size_t nValues) {
+    GUARD("fmi3GetBoolean");
+    if (nValues != nvr) return (fmi3Status)ow_fail(INST, "%s: arrays are not supported", M.model_name);
+    for (size_t i = 0; i < nvr; i++) {
+        int b = 0;
+        ow_status s = ow_get_boolean(INST, &vr[i], 1, &b);
+        if (s != OW_OK) return (fmi3Status)s;
+        values[i] = b ? fmi3True : fmi3False;
+    }
+    return fmi3OK;
+}
+
 /* Types the model has no variables of: any access names the missing type. */
 #define NO_GETTER(fn, type)                                                                                  \
     fmi3Status fn(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, type values[], size_t nv) { \
@@ -171,7 +185,6 @@ NO_GETTER(fmi3GetUInt16, fmi3UInt16)
 NO_GETTER(fmi3GetUInt32, fmi3UInt32)
 NO_GETTER(fmi3GetInt64, fmi3Int64)
 NO_GETTER(fmi3GetUInt64, fmi3UInt64)
-NO_GETTER(fmi3GetBoolean, fmi3Boolean)
 NO_GETTER(fmi3GetString, fmi3String)
 NO_SETTER(fmi3SetFloat32, fmi3Float32)
 NO_SETTER(fmi3SetInt8, fmi3Int8)
@@ -273,14 +286,15 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean* again, f
                                     fmi3Boolean* nominalsChanged, fmi3Boolean* valuesChanged,
                                     fmi3Boolean* nextEventTimeDefined, fmi3Float64* nextEventTime) {
     GUARD("fmi3UpdateDiscreteStates");
-    int more = 0, changed = 0;
-    ow_status s = ow_update_discrete(INST, &more, &changed);
+    int more = 0, changed = 0, stop = 0, defined = 0;
+    double next = 0.0;
+    ow_status s = ow_update_discrete(INST, &more, &changed, &stop, &defined, &next);
     *again = more;
-    *terminate = fmi3False;
+    *terminate = stop;
     *nominalsChanged = fmi3False;
     *valuesChanged = changed;
-    *nextEventTimeDefined = fmi3False;
-    *nextEventTime = 0.0;
+    *nextEventTimeDefined = defined;
+    *nextEventTime = next;
     return (fmi3Status)s;
 }
 
@@ -365,7 +379,7 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3B
     GUARD("fmi3DoStep");
     ow_status s = ow_do_step(INST, t, h);
     *eventHandlingNeeded = fmi3False;
-    *terminate = fmi3False;
+    *terminate = INST->terminated ? fmi3True : fmi3False;
     *earlyReturn = fmi3False;
     *lastSuccessfulTime = INST->t;
     return (fmi3Status)s;

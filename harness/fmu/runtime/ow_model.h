@@ -4,8 +4,13 @@
  * the six functions below and one ow_model_info table; the runtime knows
  * nothing else of the model.  Value references index one array of Float64
  * values laid out as
- *   [time | parameters | solver settings | states | outputs of ow_out]
- * and the Integer statistics follow after the last Float64.
+ *   [time | parameters | discrete memory d | solver settings | states | outputs of ow_out]
+ * and the Integer statistics follow after the last Float64.  The functions'
+ * parameter input p is [parameters | d]: between events the discrete values
+ * are constants to the continuous part.  d (harness/fmu/update.py) is
+ *   [__initial | __event | discrete variables | when-condition memory | __terminate]
+ * Integer and Boolean variables live in the same array (as 0/1 for Booleans)
+ * and are exposed through the typed getters (types[vr]).
  */
 #ifndef OW_MODEL_H
 #define OW_MODEL_H
@@ -24,8 +29,12 @@ OW_DECLARE(ow_ode)    /* (t, x, q) -> (xdot, z) */
 OW_DECLARE(ow_jac)    /* (t, x, q) -> dxdot/dx, sparse (CasADi's compressed column format) */
 OW_DECLARE(ow_out)    /* (t, x, q) -> y */
 OW_DECLARE(ow_check)  /* (t, x, q) -> the assertion and residual monitors, a contiguous part of y */
-OW_DECLARE(ow_update) /* (t, x, q, d_pre) -> (x_new, d) */
-OW_DECLARE(ow_start)  /* (p) -> x0 */
+OW_DECLARE(ow_update) /* (t, x, q, d_pre) -> (x_new, d, next sample() instant or +inf) */
+OW_DECLARE(ow_start)  /* (p) -> (x0, d0): start values of the states and of d */
+
+enum { OW_TYPE_REAL = 0, OW_TYPE_INTEGER = 1, OW_TYPE_BOOLEAN = 2 };
+/* Fixed entries of d (offsets from discrete_offset) */
+enum { OW_D_INITIAL = 0, OW_D_EVENT = 1 };
 
 typedef struct {
     const char* message;  /* text with {k} where argument k goes */
@@ -33,6 +42,7 @@ typedef struct {
     int first_argument_vr;
     int n_arguments;
     int is_warning;       /* AssertionLevel.warning: logged once, the simulation goes on */
+    int at_end;           /* in 'when terminal()': checked once, when the simulation ends */
 } ow_assertion;
 
 typedef struct {
@@ -56,14 +66,19 @@ typedef struct {
     int n_monitors;
     int derivative_offset;        /* vr of der(x[0]) (the first outputs of ow_out) */
     int n_event_indicators;
-    int n_discrete;
+    int n_discrete;               /* entries of d; the last one is __terminate */
+    int discrete_offset;          /* vr of d[0] */
     int n_q;
     const double* start;          /* start value of every Float64 variable (0 where none) */
+    const unsigned char* types;   /* OW_TYPE_* of every vr below n_real */
+    const char* const* names;     /* name of every vr below n_real */
     const char* const* state_names;
     int n_assertions;
     const ow_assertion* assertions;
     int n_residuals;
     const ow_residual* residuals;
+    int n_terminates;
+    const char* const* terminate_messages;  /* message of terminate() number k + 1 */
     double newton_residual_limit;
     double start_time, stop_time;  /* the default experiment */
 } ow_model_info;
