@@ -60,7 +60,7 @@ def cmd_build(args: argparse.Namespace) -> int:
 def cmd_simulate(args: argparse.Namespace) -> int:
     from harness import native
     from harness.cosim import simulate_model_cs
-    from harness.fmu import build_compiled, build_fmu
+    from harness.fmu import build_compiled, build_fmu, file_stem
     from harness.simulate import simulate_model
 
     params = _params(args.param)
@@ -84,7 +84,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     seconds = time.perf_counter() - t0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{args.model}.{args.route}.csv"
+    path = out / f"{file_stem(args.model)}.{args.route}.csv"
     result.to_csv(path)
     for warning in result.warnings:
         print(f"{args.model}: {warning}", file=sys.stderr)

@@ -75,6 +75,9 @@ def _diagnostics(exc: Exception, library_file: Path, model: str) -> str:
     located = [str(d).strip() for d in diags if getattr(d, "level", "") == "error"][:5]
     if located:
         text += "\n\nLocated diagnostics:\n" + "\n\n".join(located)
+    if "\ufeff" in text:
+        text += ("\n(a file starts with a UTF-8 byte-order mark, which rumoca 0.10.2 does not accept; "
+                 "OpenModelica and Dymola do: save the file without it)")
     return text
 
 

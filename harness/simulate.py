@@ -173,7 +173,9 @@ def simulate_fmu(
     if missing:
         raise SimulationError(model or md.modelName, "fmu", f"no variables named {missing} in {fmu.name}")
     # Float64 outputs are read with one call per sample; Integer and Boolean ones (discrete variables) apart.
-    typed = [n for n in outputs if variables[n].type not in ("Real", "Float64")]  # type: ignore[attr-defined]
+    # (Integer ones first, then Boolean ones: the order in which each sample reads them)
+    typed = ([n for n in outputs if variables[n].type in ("Integer", "Int32")]  # type: ignore[attr-defined]
+             + [n for n in outputs if variables[n].type == "Boolean"])  # type: ignore[attr-defined]
     outputs = [n for n in outputs if n not in typed] + typed
     vrs = [variables[n].valueReference for n in outputs[:len(outputs) - len(typed)]]  # type: ignore[attr-defined]
     # Assertion flags and Newton residual monitors are read with every sample.

@@ -340,6 +340,8 @@ class _Translator:
         self.crossing_keys: set[str] = set()
         self._building_parameters = True
         self.current_where = ""  # file:line of the equation being translated, for error messages
+        self.terminal_value = False  # what terminal() reads as (see terminal())
+        self.saw_terminal = False
 
     # ----------------------------------------------------------------- errors
     def unsupported(self, construct: str, variables: list[str] | None = None,
@@ -749,7 +751,7 @@ class _Translator:
         if ck == "condition":
             return self.condition(cv, events=True)
         if ck == "terminal":
-            return False  # terminal() holds only after the simulation, when nothing is evaluated any more
+            return self.terminal()
         if ck == "delay":
             raise self.unsupported("delay() (a time delay needs the solution's history, which the FMUs do not keep)")
         if ck in ("parameter", "constant"):
@@ -1234,7 +1236,7 @@ class _Translator:
             self.flat.uses_initial = True
             return self.flat.initial_flag
         if node == "terminal":
-            return False  # terminal() holds only after the simulation, when nothing is evaluated any more
+            return self.terminal()
         ck, cv = next(iter(node.items()))
         if ck == "relation":
             return self.eval(self.s["relations"][cv]["relation"]["expression"], env, not events)
@@ -1251,6 +1253,16 @@ class _Translator:
             # as a value (not a when's trigger): true while any of its parts holds
             return self.binary("or", self.condition(cv["lhs"], events), self.condition(cv["rhs"], events), True, {})
         raise self.unsupported(f"event condition of kind '{ck}'")
+
+    def terminal(self) -> bool:
+        """terminal(): true only at the end of the simulation.
+
+        Only an assert can act there (when terminal() then assert(...)): its
+        guard is read with terminal() true and it becomes an assertion
+        checked at the end; anywhere else terminal() is false throughout.
+        """
+        self.saw_terminal = True
+        return self.terminal_value
 
     def sample_pulse(self, k: int) -> ca.MX:
         """``sample(start, interval)``: true during the event iteration at start + i*interval, else false."""
@@ -1301,13 +1313,15 @@ class _Translator:
             if kind in ("assert", "warning"):
                 # An assert's guard is its violation; a warning (AssertionLevel.warning)
                 # has the guard "always" and carries the condition that must hold.
+                self.terminal_value, self.saw_terminal = True, False
                 guard = self.condition(action["guard"])
                 if kind == "warning":
                     holds = self.eval(body["condition"], {}, True)
                     guard = (not holds) if _is_num(holds) else ca.logic_and(_mx(guard), ca.logic_not(holds))
+                at_end = self.saw_terminal
+                self.terminal_value = False
                 msg, args = self.message(body["message"])
                 level = "error" if kind == "assert" else "warning"
-                at_end = self.s["conditions"][action["trigger"]]["node"] == "terminal"
                 if _is_num(guard):
                     if bool(guard):
                         self.flat.assertions.append(Assertion(ca.MX(1.0), msg, args, level, at_end))
