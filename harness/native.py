@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import signal
 import subprocess
 import sys
@@ -23,7 +24,7 @@ from pathlib import Path
 import rumoca
 
 from harness import library
-from harness.errors import CompileError, SimulationError, UnknownModelError
+from harness.errors import CompileError, HarnessError, SimulationError, UnknownModelError
 from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, read_source, scan_source
 from harness.result import Result
 
@@ -75,10 +76,36 @@ def _diagnostics(exc: Exception, library_file: Path, model: str) -> str:
     located = [str(d).strip() for d in diags if getattr(d, "level", "") == "error"][:5]
     if located:
         text += "\n\nLocated diagnostics:\n" + "\n\n".join(located)
+    elif not re.search(r"\.mo:\d+", text):
+        mentions = _mentions(text, model, library_file)
+        if mentions:
+            text += ("\n\n(Rumoca gives no position; where the model first mentions what it names: "
+                     + "; ".join(mentions) + ")")
     if "\ufeff" in text:
         text += ("\n(a file starts with a UTF-8 byte-order mark, which rumoca 0.10.2 does not accept; "
                  "OpenModelica and Dymola do: save the file without it)")
     return text
+
+
+def _mentions(text: str, model: str, library_file: Path) -> list[str]:
+    """``name: file:line`` of the first whole-word use, in the model's own class, of the names a message quotes."""
+    try:
+        cls = _find(model, None if Path(library_file).resolve() == library.LIBRARY_FILE.resolve() else library_file)
+    except HarnessError:
+        return []
+    if cls is None:
+        return []
+    names = []
+    for name in re.findall(r"[`'](\w+)[`']", text):
+        if name not in names and name not in model.split("."):
+            names.append(name)
+    source = read_source(cls.path)
+    out = []
+    for name in names[:3]:
+        m = re.search(rf"(?<![\w.]){re.escape(name)}\b", cls.body)
+        if m:
+            out.append(f"{name}: {cls.path}:{source.count(chr(10), 0, cls.offset + m.start()) + 1}")
+    return out
 
 
 def load(model: str, *, library_file: Path | None = None) -> rumoca.Model:

@@ -235,3 +235,16 @@ def test_a_compiler_crash_becomes_an_error_naming_the_model(tmp_path: Path) -> N
 def test_the_crash_probe_runs_only_for_risky_sources() -> None:
     """The library has no class-extends: its loads pay nothing for the probe."""
     assert native._crash_risk(library.LIBRARY_FILE) == ""
+
+
+def test_a_front_end_error_without_position_gets_one(tmp_path: Path) -> None:
+    """Rumoca names the offending variables but gives no line: the message adds where the model uses them."""
+    folder = tmp_path / "V"
+    folder.mkdir()
+    (folder / "package.mo").write_text("package V\n  model M\n    Real x = time;\n    constant Real y = x;\n"
+                                       "  end M;\nend V;\n", encoding="utf-8")
+    with pytest.raises(CompileError) as caught:
+        native.load("V.M", library_file=folder / "package.mo")
+    text = str(caught.value)
+    assert "V.M" in text and "'y'" in text
+    assert f"y: {folder / 'package.mo'}:4" in text and f"x: {folder / 'package.mo'}:3" in text

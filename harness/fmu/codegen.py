@@ -288,7 +288,8 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
                        monitors=(out_offset + monitor_slice.start, monitor_slice.stop - monitor_slice.start),
                        n_d=len(upd.memory), n_q=int(qs.numel()), seconds_vr=seconds.vr,
                        start_time=start_time, stop_time=stop_time, discrete_offset=discrete_offset,
-                       terminate_messages=upd.terminate_messages)
+                       terminate_messages=upd.terminate_messages,
+                       uses_flags=(1 if flat.uses_initial else 0) | (2 if flat.samples else 0))
     source = cg.dump() + "\n" + info
     counts = {
         "states": len(x),
@@ -330,7 +331,7 @@ def _c_double(v: float) -> str:
 def _model_info(model: str, token: str, variables: list[Variable], states, assertions: list[AssertionInfo],
                 residuals: list[tuple[str, int]], *, n_params: int, state_offset: int, out_offset: int, n_out: int,
                 n_z: int, monitors: tuple[int, int], n_d: int, n_q: int, seconds_vr: int, start_time: float,
-                stop_time: float, discrete_offset: int, terminate_messages: list[str]) -> str:
+                stop_time: float, discrete_offset: int, terminate_messages: list[str], uses_flags: int) -> str:
     """The ``OW_MODEL`` table of ow_model.h for this model."""
     starts = ", ".join(_c_double(v.start if v.start is not None else 0.0) for v in variables)
     types = ", ".join(str(_TYPE_CODES[v.type]) for v in variables)
@@ -372,6 +373,7 @@ const ow_model_info OW_MODEL = {{
     .n_event_indicators = {n_z},
     .n_discrete = {n_d},
     .discrete_offset = {discrete_offset},
+    .uses_flags = {uses_flags},
     .n_q = {n_q},
     .start = ow_start_values,
     .types = ow_types,

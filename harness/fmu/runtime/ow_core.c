@@ -521,16 +521,22 @@ static ow_status event_iteration(ow_instance* inst, int initial, int* states_cha
     *states_changed = 0;
     if (M.n_discrete == 0) return OW_OK;
     double* d = discrete(inst);
-    d[OW_D_INITIAL] = initial ? 1.0 : 0.0;
-    d[OW_D_EVENT] = 1.0;
-    evaluate_q(inst);
+    /* The flags change only where the model reads them (then q depends on them). */
+    int flags = (initial && (M.uses_flags & OW_USES_INITIAL)) || (M.uses_flags & OW_USES_SAMPLE);
+    if (flags) {
+        d[OW_D_INITIAL] = initial ? 1.0 : 0.0;
+        d[OW_D_EVENT] = 1.0;
+        evaluate_q(inst);
+    }
     ow_status s = settle(inst, states_changed);
     if (s != OW_OK) return s;
-    d[OW_D_INITIAL] = 0.0;
-    d[OW_D_EVENT] = 0.0;
-    evaluate_q(inst);
-    s = settle(inst, states_changed);
-    if (s != OW_OK) return s;
+    if (flags) {
+        d[OW_D_INITIAL] = 0.0;
+        d[OW_D_EVENT] = 0.0;
+        evaluate_q(inst);
+        s = settle(inst, states_changed);
+        if (s != OW_OK) return s;
+    }
     inst->cache_valid = 0;
     inst->out_valid = 0;
     int fired = (int)llround(d[M.n_discrete - 1]);

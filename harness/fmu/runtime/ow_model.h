@@ -35,6 +35,7 @@ OW_DECLARE(ow_start)  /* (p) -> (x0, d0): start values of the states and of d */
 enum { OW_TYPE_REAL = 0, OW_TYPE_INTEGER = 1, OW_TYPE_BOOLEAN = 2 };
 /* Fixed entries of d (offsets from discrete_offset) */
 enum { OW_D_INITIAL = 0, OW_D_EVENT = 1 };
+enum { OW_USES_INITIAL = 1, OW_USES_SAMPLE = 2 };
 
 typedef struct {
     const char* message;  /* text with {k} where argument k goes */
@@ -68,6 +69,7 @@ typedef struct {
     int n_event_indicators;
     int n_discrete;               /* entries of d; the last one is __terminate */
     int discrete_offset;          /* vr of d[0] */
+    int uses_flags;               /* OW_USES_INITIAL | OW_USES_SAMPLE: which of d's flags the model reads */
     int n_q;
     const double* start;          /* start value of every Float64 variable (0 where none) */
     const unsigned char* types;   /* OW_TYPE_* of every vr below n_real */
