@@ -75,6 +75,22 @@ PACKAGE = r"""package Defects "Models for the defects of issue 11, each with a c
     der('x y') = -'x y';
     annotation(experiment(StopTime = 1, Interval = 0.1));
   end 'quoted model';
+  function checked "the square root of an argument that must be positive"
+    input Real u;
+    output Real y;
+  algorithm
+    assert(u > 0, "u must be positive, got " + String(u));
+    y := sqrt(u);
+  end checked;
+  model FunctionAssert "checked(1 - time): its assert fails as time passes 1"
+    Real y = checked(1.0 - time);
+    annotation(experiment(StopTime = 2, Interval = 0.01));
+  end FunctionAssert;
+  model GuardedCall "a branch under a false constant condition is never evaluated: its assert never fails"
+    parameter Boolean use = false;
+    Real y = if use then checked(-1) else 2*time;
+    annotation(experiment(StopTime = 1, Interval = 0.1));
+  end GuardedCall;
 end Defects;
 """
 
@@ -248,3 +264,18 @@ def test_a_front_end_error_without_position_gets_one(tmp_path: Path) -> None:
     text = str(caught.value)
     assert "V.M" in text and "'y'" in text
     assert f"y: {folder / 'package.mo'}:4" in text and f"x: {folder / 'package.mo'}:3" in text
+
+
+@pytest.mark.parametrize("route", ["fmu", "cs", "native"])
+def test_an_assert_in_a_function_is_checked_where_the_call_runs(route: str, defects: Path) -> None:
+    with pytest.raises(SimulationError, match=r"u must be positive") as caught:
+        run(route, "FunctionAssert", defects)
+    if route != "native":
+        time = float(str(caught.value).split("at t = ")[1].split(":")[0])
+        assert 1.0 <= time <= 1.01 + 1e-9
+
+
+@pytest.mark.parametrize("route", ["fmu", "cs", "native"])
+def test_an_untaken_branch_is_not_evaluated(route: str, defects: Path) -> None:
+    r = run(route, "GuardedCall", defects)
+    np.testing.assert_allclose(r["y"], 2 * r.time, atol=1e-12)

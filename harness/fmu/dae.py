@@ -1094,7 +1094,7 @@ class _Translator:
         violated = _and(env.get("__guard__", True), _not(holds))
         if _is_num(violated) and not bool(violated):
             return
-        message, arguments = self.message(body["message"], env)
+        message, arguments = self.message(body["message"], {**env, "__guard__": violated})
         where = self.position((body.get("provenance") or {}).get("span"))
         message = f"{message} (in function {fn['name']}{', ' + where if where else ''})"
         level = "warning" if body.get("level") == "warning" else "error"
@@ -1320,7 +1320,9 @@ class _Translator:
                     guard = (not holds) if _is_num(holds) else ca.logic_and(_mx(guard), ca.logic_not(holds))
                 at_end = self.saw_terminal
                 self.terminal_value = False
-                msg, args = self.message(body["message"])
+                # The message is evaluated only when the assertion fails: functions it calls
+                # run (and assert) under that condition.
+                msg, args = self.message(body["message"], {"__guard__": guard})
                 level = "error" if kind == "assert" else "warning"
                 if _is_num(guard):
                     if bool(guard):
