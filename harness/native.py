@@ -115,7 +115,11 @@ def load(model: str, *, library_file: Path | None = None) -> rumoca.Model:
     are cached until a source file changes. Raises UnknownModelError or
     CompileError.
     """
-    _find(model, library_file)
+    cls = _find(model, library_file)
+    if cls is not None and cls.partial:
+        raise CompileError(model, f"{model} is declared partial ({cls.path}): a partial class is incomplete and "
+                           "cannot be simulated (Modelica 3.4, section 4.4.2); extend it in a model of its own",
+                           compiler="harness")
     path = Path(library_file or library.LIBRARY_FILE).resolve()
     key = (str(path), model, _source_key(path))
     cached = _models.get(key)

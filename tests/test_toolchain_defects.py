@@ -279,3 +279,12 @@ def test_an_assert_in_a_function_is_checked_where_the_call_runs(route: str, defe
 def test_an_untaken_branch_is_not_evaluated(route: str, defects: Path) -> None:
     r = run(route, "GuardedCall", defects)
     np.testing.assert_allclose(r["y"], 2 * r.time, atol=1e-12)
+
+
+def test_a_partial_model_is_not_simulated(tmp_path: Path) -> None:
+    folder = tmp_path / "PM"
+    folder.mkdir()
+    (folder / "package.mo").write_text("package PM\n  partial model Base\n    Real x = time;\n  end Base;\nend PM;\n",
+                                       encoding="utf-8")
+    with pytest.raises(CompileError, match=r"PM\.Base is declared partial"):
+        native.load("PM.Base", library_file=folder / "package.mo")

@@ -285,6 +285,15 @@ def _if_else(c: Value, a: Value, b: Value) -> Value:
     return _map(lambda x, y: ca.if_else(c, _mx(x), _mx(y)), a, b)
 
 
+def _modelica_string(v: Value) -> str:
+    """String(v) of a constant: Booleans as true/false, Integers without a point, Reals with 6 digits."""
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    return f"{float(v):g}"
+
+
 def _and(a: Value, b: Value) -> Value:
     if _is_num(a) and _is_num(b):
         return bool(a) and bool(b)
@@ -661,13 +670,37 @@ class _Translator:
             return env["__values__"][body["value"]]
         if kind == "string_conversion":
             value = self.eval(body["value"], env, True)
+            if isinstance(value, str):
+                return value
             if _is_num(value):
-                return f"{float(value):g}"
+                return self.formatted(value, body, env)
             # String(x) of a run-time value: a placeholder filled in when the assertion fails.
             slots = env.setdefault("__string_args__", [])
             slots.append(_mx(value))
             return f"{_SLOT_OPEN}{len(slots) - 1}{_SLOT_CLOSE}"
         raise self.unsupported(f"expression node kind '{kind}'")
+
+    def formatted(self, value: Value, body: dict[str, Any], env: dict[str, Any]) -> str:
+        """String(v, significantDigits=, minimumLength=, leftJustified=) or String(v, format=) of a constant."""
+        def option(key: str) -> Value:
+            node = body.get(key)
+            return None if node is None else self.eval(node, env, True)
+
+        fmt, digits = option("format"), option("significant_digits")
+        if isinstance(fmt, str):
+            try:
+                text = ("%" + fmt) % float(value)
+            except (TypeError, ValueError):
+                raise self.unsupported(f"String(x, format = \"{fmt}\") (not a C format of one number)") from None
+        elif digits is not None and not isinstance(value, (bool, np.bool_, int, np.integer)):
+            text = f"{float(value):.{int(digits)}g}"
+        else:
+            text = _modelica_string(value)
+        width = option("minimum_length")
+        if width is not None and len(text) < int(width):
+            left = option("left_justified")
+            text = text.ljust(int(width)) if left is None or bool(left) else text.rjust(int(width))
+        return text
 
     def conditional(self, ops: list[int], env: dict[str, Any], no_event: bool) -> Value:
         """``if c1 then v1 elseif c2 then v2 else v3``: (c1, v1, c2, v2, ..., else).
@@ -798,6 +831,10 @@ class _Translator:
                 return self.right_limit(plain, x, y, op) if discrete else plain
 
             return _map(relation, a, b)
+        if op in ("equal", "not_equal") and (isinstance(a, str) or isinstance(b, str)):
+            if not (isinstance(a, str) and isinstance(b, str)):
+                raise self.unsupported("a comparison of a String with a value computed at run time")
+            return (a == b) if op == "equal" else (a != b)
         if op in ("equal", "not_equal"):
             eq = (lambda x, y: x == y) if op == "equal" else (lambda x, y: x != y)
             return _map(lambda x, y: eq(x, y) if _is_num(x) and _is_num(y) else
@@ -962,7 +999,7 @@ class _Translator:
         if name in ("string", "String"):
             # Only assert messages use String(); a symbolic value is shown by name.
             v = args[0]
-            return f"{float(v):g}" if _is_num(v) else f"<{v}>"
+            return _modelica_string(v) if _is_num(v) else v if isinstance(v, str) else f"<{v}>"
         if name.startswith("promoted_cat") or name == "cat":
             return self.concatenate(name, args)
         if name == "homotopy":
@@ -1053,7 +1090,9 @@ class _Translator:
     def call(self, fi: int, output: int, args: list[Value], guard: Value = True) -> Value:
         fn = self.functions[fi]
         if fn.get("external"):
-            raise self.unsupported(f"external function {fn['name']}")
+            where = self.position((fn.get("declaration") or {}).get("span"))
+            raise self.unsupported(f"external function {fn['name']}{' declared at ' + where if where else ''} "
+                                   "(the FMUs call no external C code)")
         flat_args: list[Value] = []
         for a in args:
             flat_args.append(a)
