@@ -148,6 +148,49 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0 if ok is not False else 1
 
 
+def _simulator(route: str):
+    """``simulate(model, tolerance=...) -> Result`` on the named route, with the experiment's other settings."""
+    if route == "cs":
+        from harness.cosim import simulate_model_cs
+        return simulate_model_cs
+    from harness.simulate import simulate_model
+    return simulate_model
+
+
+def cmd_regress(args: argparse.Namespace) -> int:
+    from harness import regress
+
+    models = args.models or regress.default_models()
+    simulate = _simulator(args.route)
+    if args.update:
+        for model in models:
+            csv, changes = regress.update(model, simulate, route=args.route)
+            worst = max(changes, key=lambda c: c.relative, default=None)
+            moved = (f"largest change {worst.relative:.3g} of its range in {worst.signal} at t = {worst.at_time:g} s"
+                     if worst else "new reference")
+            print(f"{model}: {csv} ({moved})")
+        return 0
+    failed = 0
+    print(f"{'model':58s} {'signals':>7s} {'largest difference (of range)':>30s}  status")
+    for model in models:
+        try:
+            outcome = regress.check(model, simulate(model), plot_dir=Path(args.plots))
+        except HarnessError as error:
+            failed += 1
+            print(f"{model:58s} {'-':>7s} {'-':>30s}  ERROR: {error}")
+            continue
+        worst = outcome.largest
+        cell = f"{worst.relative:.2e} {worst.signal}" if worst else "-"
+        print(f"{model:58s} {len(outcome.signals):7d} {cell:>30s}  {'ok' if outcome.ok else 'FAILED'}")
+        for failure in outcome.failures:
+            print(f"    {failure}")
+        for plot in outcome.plots:
+            print(f"    plot: {plot}")
+        failed += not outcome.ok
+    print(f"{len(models) - failed} of {len(models)} models within their reference's tube (tol {regress.TUBE_TOL:g})")
+    return 1 if failed else 0
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m harness", description="Build, simulate and check OmniWheels models.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -189,6 +232,13 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--out", default="build/draw", help="folder for <MODEL>.<layer>.svg (default build/draw)")
     s.add_argument("--root", type=Path, default=None, help="library folder (default: the OmniWheels library)")
     s.set_defaults(run=cmd_draw)
+    s = sub.add_parser("regress", help="compare the examples with their reference results (csv-compare tube)")
+    s.add_argument("models", nargs="*", help="default: every example")
+    s.add_argument("--update", action="store_true",
+                   help="rewrite the reference(s), simulated 100x tighter than the experiment, and say what moved")
+    s.add_argument("--route", choices=["fmu", "cs"], default="fmu")
+    s.add_argument("--plots", default="build/regress", help="where the plots of failing signals go")
+    s.set_defaults(run=cmd_regress)
     s = sub.add_parser("demo", help="build the example FMUs, simulate, write plots and a report")
     s.add_argument("models", nargs="*")
     s.add_argument("--out", default="build/demo")

@@ -4,8 +4,8 @@ A platform example (``OmniWheels.Examples.*`` with a component ``platform``)
 names its commanded body velocity ``vxRef``, ``vyRef``, ``OmegaRef`` and its
 platform's signals ``platform.x``, ``.y``, ``.psi``, ``.vx``, ``.vy``,
 ``.Omega``, ``.omega[i]``, ``.wRef[i]``, ``.Fz[i]``.  :func:`setup_of` reads
-which platform it is from the parameters of its FMU (geometry, wheel type,
-roller count, start pose); :func:`reference_of` integrates the body velocity
+which platform it is from its FMU (geometry and start pose from the
+parameters, wheel type and roller count from the states); :func:`reference_of` integrates the body velocity
 that the kinematic equations give for the commanded wheel speeds, with the
 finite-roller factor k(n) for an individual-roller Mecanum platform
 (``shared/DESIGN.md``); :func:`evaluate` compares a result with it.
@@ -14,6 +14,7 @@ finite-roller factor k(n) for an individual-roller Mecanum platform
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,12 +22,13 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description
 
+from harness.fmu.export import read_resource
 from harness.kinematics import (KiwiGeometry, MecanumGeometry, PlatformGeometry, Pose, TrackingMetrics,
                                 finite_roller_factor, integrate_pose, tracking_metrics)
 from harness.result import Result
 
-__all__ = ["PlatformSetup", "evaluate", "is_platform_example", "parameters_of", "reference_of", "setup_of",
-           "wheel_signals"]
+__all__ = ["PlatformSetup", "evaluate", "is_platform_example", "parameters_of", "reference_of", "roller_count",
+           "setup_of", "wheel_signals"]
 
 PLATFORM = "platform"
 
@@ -52,7 +54,15 @@ class PlatformSetup:
 
 
 def parameters_of(fmu: Path) -> dict[str, float]:
-    """Start values of the FMU's parameters (what the model was built with)."""
+    """Values of the FMU's parameters (what the model was built with).
+
+    The harness's own resource holds them exactly; CasADi's model description
+    rounds start values to six digits (0.785398 for pi/4), which is too coarse
+    for an oracle, so it is only the fallback.
+    """
+    exact = (read_resource(fmu) or {}).get("parameter_defaults")
+    if exact:
+        return {name: float(value) for name, value in exact.items()}
     md = read_model_description(str(fmu))
     out: dict[str, float] = {}
     for v in md.modelVariables:
@@ -68,12 +78,28 @@ def is_platform_example(parameters: Mapping[str, float]) -> bool:
     return f"{PLATFORM}.R" in parameters and (f"{PLATFORM}.L" in parameters or f"{PLATFORM}.r" in parameters)
 
 
-def setup_of(parameters: Mapping[str, float]) -> PlatformSetup:
-    """The setup of a platform example from its parameter values (see :func:`parameters_of`)."""
-    p = parameters
+_ROLLER_SPIN = re.compile(rf"^{PLATFORM}\.wheel\[1\]\.w\[(\d+)\]$")
+
+
+def roller_count(fmu: Path) -> int | None:
+    """Rollers per wheel of an individual-roller platform (its roller spins ``wheel[1].w[j]``), else None.
+
+    The count is structural (an array size), so the FMU has it as the size of
+    that array, not as a parameter.
+    """
+    found = [int(m.group(1)) for v in read_model_description(str(fmu)).modelVariables
+             if (m := _ROLLER_SPIN.match(v.name))]
+    return max(found) if found else None
+
+
+def setup_of(fmu: Path, parameters: Mapping[str, float] | None = None) -> PlatformSetup:
+    """The setup of a platform example from its FMU: geometry from the parameters, the roller count from the states.
+
+    ``parameters`` override the FMU's own values (as a run with changed parameters has them).
+    """
+    p = parameters_of(fmu) | dict(parameters or {})
     R = p[f"{PLATFORM}.R"]
-    individual = f"{PLATFORM}.wheel[1].R0" in p or f"{PLATFORM}.wheel[1].profileRadius" in p
-    n = int(round(p[f"{PLATFORM}.nRollers"])) if individual else None
+    n = roller_count(fmu)
     start = (p.get(f"{PLATFORM}.position0[1]", 0.0), p.get(f"{PLATFORM}.position0[2]", 0.0),
              p.get(f"{PLATFORM}.psi0", 0.0))
     if f"{PLATFORM}.L" in p:

@@ -8,7 +8,10 @@ compared with the model's closed-form solution from :mod:`harness.oracles`.
 Part two, the examples (every other simulatable model): the signals of
 :mod:`harness.examples` are plotted and the routes compared on them; a
 native route that cannot run the model (a DAE of index above one) is a note,
-not a failure. Written into the output directory:
+not a failure. Part three, the platform examples of ``OmniWheels.Examples``
+(:mod:`harness.platform_report`): each against its kinematic reference, with
+the trajectory (Figure 12 style) and the wheel speed commands (Figure 13
+style). Written into the output directory:
 
 - ``report.md``: a table per part, one row per model, then the details per signal;
 - ``<model>.png``: values and errors of the compared signals (:mod:`harness.plots`);
@@ -45,10 +48,13 @@ import numpy as np
 
 from harness import library, native, oracles
 from harness.errors import HarnessError
+from harness.platform_report import is_platform_example_model, platform_details, platform_table, run_platform
 from harness.result import Result, compare
 
 if TYPE_CHECKING:
     from harness.fmu.export import BuildInfo
+    from harness.kinematics import TrackingMetrics
+    from harness.platforms import PlatformSetup
     from harness.simulate import EventLog
 
 __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
@@ -86,7 +92,7 @@ class SignalError:
 
 @dataclass
 class ModelReport:
-    """Everything the demo measured for one model (``kind`` "verification" or "example").
+    """Everything the demo measured for one model (``kind`` "verification", "example" or "platform").
 
     ``notes`` are remarks that are no failure (a route that cannot run the model).
     """
@@ -108,6 +114,11 @@ class ModelReport:
     model_time: float | None = None
     plot: Path | None = None
     diagram: Path | None = None
+    # platform examples (harness.platform_report)
+    events: int | None = None
+    setup: PlatformSetup | None = None
+    metrics: TrackingMetrics | None = None
+    figures: list[Path] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -524,7 +535,7 @@ def _details(r: ModelReport) -> list[str]:
 def _markdown(reports: list[ModelReport], tolerance: float | None, seconds: float) -> str:
     """The text of report.md: a table per part (verification, examples), then each model's details."""
     lines = ["# OmniWheels demo", ""]
-    parts = [("verification", _verification_table), ("example", _example_table)]
+    parts = [("verification", _verification_table), ("example", _example_table), ("platform", platform_table)]
     for kind, table in parts:
         part = [r for r in reports if r.kind == kind]
         if part:
@@ -534,7 +545,7 @@ def _markdown(reports: list[ModelReport], tolerance: float | None, seconds: floa
     for kind, _ in parts:
         for r in reports:
             if r.kind == kind:
-                lines += _details(r)
+                lines += platform_details(r) if kind == "platform" else _details(r)
     return "\n".join(lines)
 
 
@@ -547,6 +558,21 @@ def _default_models() -> list[str]:
     """The simulatable models: Verification first, then every other (the examples), in library order."""
     names = [c.name for c in library.simulatable_models()]
     return [n for n in names if _is_verification(n)] + [n for n in names if not _is_verification(n)]
+
+
+def _kind_of(model: str) -> tuple[str, Callable[[str, Path, float | None], ModelReport]]:
+    """Which part of the demo a model belongs to, and the function that runs it."""
+    if _is_verification(model):
+        return "verification", _run_verification
+    if is_platform_example_model(model):
+        return "platform", _run_platform
+    return "example", _run_example
+
+
+def _run_platform(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
+    rep = run_platform(model, out_dir, tolerance)
+    _draw(rep, out_dir)
+    return rep
 
 
 def run_demo(out_dir: Path, models: list[str] | None = None, *, tolerance: float | None = None) -> Path:
@@ -568,7 +594,7 @@ def run_demo(out_dir: Path, models: list[str] | None = None, *, tolerance: float
     start = time.perf_counter()
     for i, model in enumerate(names, start=1):
         print(f"[{i}/{len(names)}] {model} ...", end=" ", flush=True)
-        kind, run = ("verification", _run_verification) if _is_verification(model) else ("example", _run_example)
+        kind, run = _kind_of(model)
         try:
             rep = run(model, out_dir, tolerance)
         except Exception as exc:  # noqa: BLE001 - one broken model must not hide the others

@@ -101,8 +101,8 @@ class Result:
         return Result(self.time.copy(), {n: self[n].copy() for n in names if n != "time"}, self.model, self.route,
                       stats=dict(self.stats), warnings=list(self.warnings))
 
-    def to_csv(self, path: Path | str) -> Path:
-        """Write the result in the MSL reference-results CSV layout; returns the path."""
+    def to_csv(self, path: Path | str, digits: int = 16) -> Path:
+        """Write the result in the MSL reference-results CSV layout with ``digits`` significant digits."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         header = ",".join(f'"{n}"' for n in ["time", *self.names])
@@ -110,7 +110,7 @@ class Result:
         with path.open("w", encoding="utf-8", newline="\n") as fh:
             fh.write(header + "\n")
             for row in data:
-                fh.write(",".join(f"{v:.16g}" for v in row) + "\n")
+                fh.write(",".join(f"{v:.{digits}g}" for v in row) + "\n")
         return path
 
     @classmethod

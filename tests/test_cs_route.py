@@ -17,7 +17,12 @@ from harness.cosim import simulate_model_cs
 from harness.result import compare
 from harness.simulate import EventLog, simulate_model
 
-EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name]
+# The individual-roller platforms (69-160 states) are compared on the cs route only once their compiled
+# build is fast: today its analytic Jacobian alone is 500k lines of C, minutes of gcc each (issue 8).
+# Their physics is checked on the ME route in tests/test_platforms.py.
+NOT_YET = {"OmniWheels.Examples.MecanumZigzagRollers", "OmniWheels.Examples.KiwiZigzagRollers",
+           "OmniWheels.Examples.MecanumStrafeRollers"}
+EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name and c.name not in NOT_YET]
 TUBE = 1e-4
 # The value tube is floored at 1e-3 of each signal's magnitude (times TUBE): a wheel load
 # constant to 1e-7 N of 147 N is otherwise held to 1e-7 N, below the solvers' noise.

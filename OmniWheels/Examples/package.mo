@@ -1,9 +1,39 @@
 within OmniWheels;
-package Examples "Runnable examples"
+package Examples "Platform examples: the paper's manoeuvres and more, each checked against the kinematic equations"
   extends OmniWheels.Icons.ExamplesPackage;
 
   annotation (Documentation(info="<html>
-<p>Runnable example models with <code>experiment</code> annotations: single wheels, the paper's forklift and kiwi manoeuvres (Figures 12 and 13) and more. Each example's documentation says what to plot.</p>
-<p><em>This package is still empty; the classes described above are being added.</em></p>
+<p>
+Runnable examples that drive the platforms of
+<a href=\"modelica://OmniWheels.Platforms\">OmniWheels.Platforms</a>. Each is a diagram: a
+command source, the inverse kinematics of the platform (eq. 8 or 9) and the
+platform; each names its platform <code>platform</code> and the commanded body
+velocity (platform axes) <code>vxRef</code>, <code>vyRef</code>, <code>OmegaRef</code>,
+and says in its documentation what to plot. The harness checks every one
+against its kinematic reference (<code>python -m harness demo</code>; the
+report has the trajectory and wheel speed plots of Figures 12 and 13).
+</p>
+<ul>
+<li>The paper's turn-while-translate manoeuvre with zigzag (Figures 12 and 13):
+<a href=\"modelica://OmniWheels.Examples.MecanumZigzag\">MecanumZigzag</a>,
+<a href=\"modelica://OmniWheels.Examples.KiwiZigzag\">KiwiZigzag</a> (single-roller wheels) and
+<a href=\"modelica://OmniWheels.Examples.MecanumZigzagRollers\">MecanumZigzagRollers</a>,
+<a href=\"modelica://OmniWheels.Examples.KiwiZigzagRollers\">KiwiZigzagRollers</a> (individual-roller wheels, 6 rollers).</li>
+<li>Straight drive, pure strafe, diagonal, spin in place, for both platforms
+(<code>MecanumStraight</code> ... <code>KiwiSpin</code>), and the strafe on
+individual rollers that shows the finite-roller shortfall
+(<a href=\"modelica://OmniWheels.Examples.MecanumStrafeRollers\">MecanumStrafeRollers</a>).</li>
+<li>Loads and limits: a heavy load off centre
+(<a href=\"modelica://OmniWheels.Examples.MecanumOffCentreLoad\">MecanumOffCentreLoad</a>,
+<a href=\"modelica://OmniWheels.Examples.KiwiOffCentreLoad\">KiwiOffCentreLoad</a>) and wheel speeds
+that violate the Mecanum compatibility condition
+(<a href=\"modelica://OmniWheels.Examples.MecanumIncompatible\">MecanumIncompatible</a>).</li>
+</ul>
+<p>
+The individual-roller examples run 4 s (the zigzag: one period) and 2 s (the
+strafe) so that a test suite runs them; set <code>StopTime = 10</code> for the
+paper's whole manoeuvre. The examples that take up a manoeuvre in motion start
+at the command's velocity; the others start from rest with a short ramp.
+</p>
 </html>"));
 end Examples;

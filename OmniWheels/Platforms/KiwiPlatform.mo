@@ -33,7 +33,8 @@ equation
   annotation (
     Icon(graphics={
       Text(extent={{-150,120},{150,80}}, textColor={0,0,255}, textString="%name"),
-      Text(extent={{-60,20},{60,-20}}, textColor={0,0,0}, textString="kiwi")}),
+      Text(extent={{-60,20},{60,-20}}, textColor={0,0,0}, textString="kiwi"),
+      Text(extent={{-150,-80},{150,-110}}, textColor={0,0,0}, textString="r=%r")}),
     Documentation(info="<html>
 <p>
 The three-wheel omnidirectional platform of the paper (section 3, Figure 10b),

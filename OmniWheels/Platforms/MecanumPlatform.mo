@@ -52,7 +52,8 @@ equation
       Line(points={{-85,-30},{-65,-60}}, color={255,255,255}, thickness=0.5),
       Line(points={{65,-30},{85,-60}}, color={255,255,255}, thickness=0.5),
       Text(extent={{-150,120},{150,80}}, textColor={0,0,255}, textString="%name"),
-      Text(extent={{-60,20},{60,-20}}, textColor={0,0,0}, textString="Mecanum")}),
+      Text(extent={{-60,20},{60,-20}}, textColor={0,0,0}, textString="Mecanum"),
+      Text(extent={{-150,-80},{150,-110}}, textColor={0,0,0}, textString="L=%L W=%W")}),
     Documentation(info="<html>
 <p>
 The four-wheel Mecanum platform of the paper (section 3, Figure 10a; the

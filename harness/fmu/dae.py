@@ -198,6 +198,7 @@ class _Translator:
         self.flat = FlatModel(model)
         self.var_values: dict[int, Value] = {}
         self.crossing_keys: set[str] = set()
+        self.copied_from = self._modifier_copies()
         self._building_parameters = True
 
     # ----------------------------------------------------------------- errors
@@ -220,6 +221,45 @@ class _Translator:
         if not shape:
             return [((), name)]
         return [(idx, f"{name}[{','.join(str(i + 1) for i in idx)}]") for idx in np.ndindex(shape)]
+
+    def _modifier_copies(self) -> dict[int, int]:
+        """Parameters whose binding Rumoca copied from an enclosing component's modifier: {copy: original}.
+
+        With ``Mid mid(a=5)`` and ``Inner inA(a=a)`` inside ``Mid``, Rumoca binds
+        ``mid.inA.a`` to the literal ``5`` of the modifier instead of to
+        ``mid.a``, so that a change of ``mid.a`` in the FMU would not reach
+        ``mid.inA.a`` (Rumoca 0.10.2).  Such copies are recognised by their
+        binding's source span, which is the modifier's: a parameter is a copy of
+        another when both bindings stand at the same place in the source and
+        the other parameter belongs to a component that contains it. The
+        translator then binds the copy to the original, as the source says.
+        """
+        provenance = self.s["expressions"].get("provenance", [])
+        by_span: dict[tuple[Any, ...], list[int]] = {}
+        for i, var in enumerate(self.variables):
+            node = var["attributes"].get("binding")
+            if var["role"] != "parameter" or node is None or node >= len(provenance):
+                continue
+            span = (provenance[node] or {}).get("span")
+            if span:
+                by_span.setdefault((span.get("source"), span.get("start"), span.get("end")), []).append(i)
+        copies: dict[int, int] = {}
+        for group in by_span.values():
+            if len(group) < 2:
+                continue
+            for q in group:
+                name = self.variables[q]["name"]
+                # the innermost enclosing component's parameter with the same binding
+                owners = [p for p in group if p != q and name.startswith(self._component_of(self.variables[p]["name"]))]
+                if owners:
+                    copies[q] = max(owners, key=lambda p: len(self._component_of(self.variables[p]["name"])))
+        return copies
+
+    @staticmethod
+    def _component_of(name: str) -> str:
+        """The component path a variable belongs to, with its trailing dot ('' at the top level)."""
+        head, dot, _ = name.rpartition(".")
+        return head + dot
 
     def build_variables(self) -> None:
         # Parameters first (in declaration order, resolving bindings lazily), then the rest.
@@ -293,7 +333,11 @@ class _Translator:
         node = attrs.get("binding")
         if node is None:
             node = attrs.get("start")
-        value: Value = self.eval(node, {}) if node is not None else 0.0
+        value: Value
+        if i in self.copied_from and self.shape(self.variables[self.copied_from[i]]) == shape:
+            value = self.parameter_value(self.copied_from[i])  # see _modifier_copies
+        else:
+            value = self.eval(node, {}) if node is not None else 0.0
         real = self.scalar_type(var) == "real"
         # Integer/Boolean parameters and constants fix the structure and are folded
         # to numbers; a Real parameter Rumoca calls non-tunable (final, or bound to

@@ -150,6 +150,7 @@ equation
   potentialEnergy = m*g*r[3];
 
   annotation (
+    Icon(graphics={Text(extent={{-90,-50},{90,-80}}, textColor={0,0,0}, textString="m=%mBody kg")}),
     Documentation(info="<html>
 <p>
 The platform's body: one rigid body with the mass <code>m</code> and the

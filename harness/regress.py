@@ -1,0 +1,219 @@
+"""Reference results for regression runs, in the layout of the Modelica Standard Library's.
+
+For every example the folder ``ReferenceResults/<model path>/`` holds
+
+* ``comparisonSignals.txt``: ``time``, then one signal per line, the signals
+  that matter (poses, wheel speeds, forces);
+* ``<Model>.csv``: those signals, made from the model at a tolerance 100 times
+  tighter than its experiment's (MSL CSV layout);
+* ``creation.txt``: how the reference was made (route, tolerance, tools, date).
+
+:func:`check` simulates an example as its experiment says and compares it with
+its reference inside the csv-compare tube (``tol = 2e-3``, the Modelica
+Association's default: half-width ``tol*(t_max - t_min)`` in time and
+``tol*max(y_max - y_min, 0.001)`` in value); a missing signal is a failure.
+:func:`update` rewrites a reference and says what moved.  A reference guards
+against unintended change; it proves nothing about correctness, which the
+tests against independent oracles do.
+"""
+
+from __future__ import annotations
+
+import datetime
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from harness import library
+from harness.errors import HarnessError
+from harness.examples import signals_of
+from harness.result import Result, compare
+
+__all__ = ["REFERENCE_ROOT", "TUBE_TOL", "Outcome", "ReferenceError", "check", "comparison_signals_for",
+           "default_models", "load_reference", "reference_dir", "update"]
+
+REFERENCE_ROOT = Path(__file__).resolve().parents[1] / "ReferenceResults"
+TUBE_TOL = 2e-3
+# References are made this much tighter than the experiment's tolerance.
+TIGHTER = 100.0
+# Significant digits of a reference CSV: far below the tube, and a third of the file size of 16.
+DIGITS = 10
+
+Simulator = Callable[..., Result]
+
+
+class ReferenceError(HarnessError):
+    """A reference result that is missing or cannot be read."""
+
+
+@dataclass
+class SignalChange:
+    """The largest difference of one signal against its reference, relative to the reference's range."""
+
+    signal: str
+    max_abs: float
+    relative: float  # max_abs / max(range, 0.001)
+    at_time: float
+
+
+@dataclass
+class Outcome:
+    """What a regression run of one model found."""
+
+    model: str
+    signals: list[str]
+    failures: list[str] = field(default_factory=list)
+    changes: list[SignalChange] = field(default_factory=list)
+    plots: list[Path] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.failures
+
+    @property
+    def largest(self) -> SignalChange | None:
+        return max(self.changes, key=lambda c: c.relative, default=None)
+
+
+def default_models() -> list[str]:
+    """Every simulatable model that is an example (the Verification models have closed forms instead)."""
+    return [c.name for c in library.simulatable_models() if ".Examples." in c.name]
+
+
+def reference_dir(model: str, root: Path | None = None) -> Path:
+    return (root or REFERENCE_ROOT) / Path(*model.split("."))
+
+
+def _csv_path(model: str, root: Path | None = None) -> Path:
+    return reference_dir(model, root) / f"{model.rsplit('.', 1)[-1]}.csv"
+
+
+def comparison_signals_for(model: str, result: Result) -> list[str]:
+    """The signals a new reference of ``model`` records.
+
+    A platform example: the pose, the body velocity, and each wheel's speed and
+    load; another example: the signals its documentation says to plot.
+    """
+    if "platform.x" in result:
+        wheels = [n for n in result.names if n.startswith("platform.omega[")]
+        loads = [n for n in result.names if n.startswith("platform.Fz[")]
+        return ["platform.x", "platform.y", "platform.psi", "platform.vx", "platform.vy", "platform.Omega",
+                *wheels, *loads]
+    return [s for s in signals_of(model, []) if s in result]
+
+
+def load_reference(model: str, root: Path | None = None) -> tuple[Result, list[str]]:
+    """The reference result of ``model`` and its comparison signals; ReferenceError when missing or malformed."""
+    folder = reference_dir(model, root)
+    listing = folder / "comparisonSignals.txt"
+    csv = _csv_path(model, root)
+    hint = f"(make one with: python -m harness regress --update {model})"
+    for path in (listing, csv):
+        if not path.is_file():
+            raise ReferenceError(f"model {model!r} has no reference result: {path} is missing {hint}")
+    names = [line.strip() for line in listing.read_text(encoding="utf-8").splitlines() if line.strip()]
+    if not names or names[0] != "time" or len(names) < 2:
+        raise ReferenceError(f"{listing}:1: malformed comparisonSignals.txt: the first line must be 'time', "
+                             "then one signal per line")
+    try:
+        reference = Result.from_csv(csv, model=model, route="reference")
+    except (ValueError, OSError) as exc:
+        raise ReferenceError(f"reference result of {model!r} cannot be read: {exc}") from None
+    missing = [n for n in names[1:] if n not in reference]
+    if missing:
+        raise ReferenceError(f"{csv}: no column(s) {', '.join(missing)} that {listing.name} lists")
+    if len(reference.time) < 2 or np.any(np.diff(reference.time) < 0):
+        raise ReferenceError(f"{csv}: the time column must have at least two points and never decrease")
+    return reference, names[1:]
+
+
+def _changes(result: Result, reference: Result, signals: Sequence[str]) -> list[SignalChange]:
+    out = []
+    for name in signals:
+        if name not in result:
+            continue
+        y_ref = reference[name]
+        y = np.interp(reference.time, result.time, result[name])
+        diff = np.abs(y - y_ref)
+        i = int(np.argmax(diff))
+        scale = max(float(np.ptp(y_ref)), 0.001)
+        out.append(SignalChange(name, float(diff[i]), float(diff[i]) / scale, float(reference.time[i])))
+    return out
+
+
+def _plot_failures(result: Result, reference: Result, failing: Sequence[str], out_dir: Path) -> list[Path]:
+    """One picture per failing signal: the reference, its value tube, and the result."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    paths = []
+    for name in failing:
+        y_ref = reference[name]
+        dv = TUBE_TOL * max(float(np.ptp(y_ref)), 0.001)
+        fig, ax = plt.subplots(figsize=(8, 3.5))
+        ax.fill_between(reference.time, y_ref - dv, y_ref + dv, color="0.85", label=f"tube (tol {TUBE_TOL:g})")
+        ax.plot(reference.time, y_ref, "k-", lw=1, label="reference")
+        ax.plot(result.time, result[name], "tab:red", lw=1, label="this run")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel(name)
+        ax.legend(fontsize=8)
+        ax.set_title(f"{result.model}: {name} outside its tube", fontsize=9)
+        fig.tight_layout()
+        path = out_dir / f"{result.model}.{name}.regress.png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        paths.append(path)
+    return paths
+
+
+def check(model: str, result: Result, *, root: Path | None = None, plot_dir: Path | None = None) -> Outcome:
+    """Compare a result of ``model`` (simulated as its experiment says) with its reference."""
+    reference, signals = load_reference(model, root)
+    outcome = Outcome(model, signals)
+    outcome.failures = compare(result, reference, signals, tol=TUBE_TOL)
+    outcome.changes = _changes(result, reference, signals)
+    if outcome.failures and plot_dir is not None:
+        failing = [n for n in signals if n in result and any(f.startswith(f"{n}:") for f in outcome.failures)]
+        outcome.plots = _plot_failures(result, reference, failing, plot_dir)
+    return outcome
+
+
+def update(model: str, simulate: Simulator, *, root: Path | None = None, route: str = "fmu",
+           tolerance: float | None = None) -> tuple[Path, list[SignalChange]]:
+    """Make (or remake) the reference of ``model`` with ``simulate(model, tolerance=...)``.
+
+    The tolerance defaults to the experiment's divided by 100. Keeps an existing
+    comparisonSignals.txt; returns the CSV written and how every signal moved
+    against the old reference (empty for a new one).
+    """
+    exp = library.get_class(model).experiment
+    tight = tolerance if tolerance is not None else (exp.rtol if exp else 1e-6) / TIGHTER
+    result = simulate(model, tolerance=tight)
+    folder = reference_dir(model, root)
+    listing = folder / "comparisonSignals.txt"
+    try:
+        old, signals = load_reference(model, root)
+    except ReferenceError:
+        old, signals = None, comparison_signals_for(model, result)
+    missing = [s for s in signals if s not in result]
+    if missing:
+        raise ReferenceError(f"{listing}: {model} has no signal(s) {', '.join(missing)}")
+    folder.mkdir(parents=True, exist_ok=True)
+    listing.write_text("\n".join(["time", *signals]) + "\n", encoding="utf-8")
+    csv = result.select(signals).to_csv(_csv_path(model, root), digits=DIGITS)
+    versions = ", ".join(f"{p} {metadata.version(p)}" for p in ("rumoca", "casadi", "fmpy"))
+    (folder / "creation.txt").write_text(
+        f"Reference result of {model}\n"
+        f"made by: python -m harness regress --update {model}\n"
+        f"route: {route}; relative tolerance {tight:g} (the experiment's / {TIGHTER:g}); "
+        f"output as the experiment annotation says\n"
+        f"tools: {versions}\n"
+        f"date: {datetime.date.today().isoformat()}\n", encoding="utf-8")
+    changes = _changes(result, old, signals) if old is not None else []
+    return csv, changes

@@ -1,0 +1,339 @@
+"""The platforms (issue 7) through the FMU route, against the kinematic equations and rigid-body statics.
+
+Oracles: eqs. (8) and (9) and the finite-roller factor k(n) of DESIGN.md, in
+NumPy (:mod:`harness.kinematics`); the paper's manoeuvre in closed form; the
+statics of a rigid body on three supports (determinate) and on four equal
+springs (the contact stiffness resolves the indeterminacy: a rigid chassis
+on equal linear springs loads them linearly in their positions).  The model's
+own outputs are never the expectation.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from harness import library
+from harness.errors import CompileError, SimulationError
+from harness.fmu import build_fmu
+from harness.kinematics import finite_roller_factor, turn_while_translate
+from harness.mo_scan import mask
+from harness.platforms import PLATFORM, evaluate, parameters_of, setup_of, wheel_signals
+from harness.simulate import simulate_model
+
+import simulations
+
+EX = "OmniWheels.Examples."
+G = 9.81
+SINGLE_ROLLER = ["MecanumZigzag", "KiwiZigzag", "MecanumStraight", "MecanumStrafe", "MecanumDiagonal", "KiwiStraight",
+                 "KiwiStrafe", "KiwiDiagonal", "MecanumOffCentreLoad", "KiwiOffCentreLoad"]
+SPINS = ["MecanumSpin", "KiwiSpin"]
+INDIVIDUAL_ROLLER = ["MecanumZigzagRollers", "KiwiZigzagRollers"]
+# Targets of issue 7: position error relative to the path length, heading error.
+SRW_POSITION, SRW_HEADING_DEG = 0.01, 1.0
+IRW_POSITION, IRW_HEADING_DEG = 0.015, 1.5
+
+
+def _key(params: dict | None) -> tuple:
+    return tuple(sorted((params or {}).items()))
+
+
+def run(model: str, params: dict | None = None, modifiers: dict | None = None, stop_time: float | None = None):
+    """Simulate an example once per test session (results are shared with the regression tests)."""
+    return simulations.run(EX + model, params, modifiers, stop_time)
+
+
+@functools.lru_cache(maxsize=None)
+def _setup(model: str, modifiers: tuple = ()):
+    return setup_of(build_fmu(EX + model, modifiers=dict(modifiers) or None).fmu)
+
+
+def setup(model: str, modifiers: dict | None = None):
+    return _setup(model, _key(modifiers))
+
+
+# --- following the kinematic equations ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("model", SINGLE_ROLLER)
+def test_single_roller_platform_follows_its_kinematic_reference(model: str) -> None:
+    _, m = evaluate(run(model), setup(model))
+    assert m.path_length > 1.0
+    assert m.relative_position_error < SRW_POSITION, f"{100 * m.relative_position_error:.3f}% of the path"
+    assert m.max_heading_error_deg < SRW_HEADING_DEG
+
+
+@pytest.mark.parametrize("model", INDIVIDUAL_ROLLER)
+def test_individual_roller_platform_follows_the_finite_roller_reference(model: str) -> None:
+    s = setup(model)
+    assert s.n_rollers == 6
+    _, m = evaluate(run(model), s)
+    assert m.relative_position_error < IRW_POSITION, f"{100 * m.relative_position_error:.3f}% of the path"
+    assert m.max_heading_error_deg < IRW_HEADING_DEG
+
+
+def test_individual_roller_mecanum_platform_is_off_plain_eq8_by_the_finite_roller_effect() -> None:
+    """Against plain eq. (8) the same run is off by much more than against the k(n) reference: the effect is real."""
+    s = setup("MecanumZigzagRollers")
+    r = run("MecanumZigzagRollers")
+    _, with_k = evaluate(r, s)
+    plain = type(s)(s.kind, s.geometry, s.geometry, s.n_rollers, s.start, s.wheel_positions)
+    _, without_k = evaluate(r, plain)
+    assert without_k.relative_position_error > 2 * with_k.relative_position_error
+
+
+@pytest.mark.parametrize("n", [6, 8, 12])
+def test_strafe_shortfall_of_individual_rollers_is_one_minus_one_over_k(n: int) -> None:
+    """Commanded with plain eq. (8), a pure strafe reaches only 1/k(n) of the commanded speed."""
+    r = run("MecanumStrafeRollers", modifiers={"nRollers": n})
+    t, vy = r.time, r[f"{PLATFORM}.vy"]
+    window = t >= 1.0  # after the 0.5 s ramp and its transient: over many roller pitches
+    mean = np.trapezoid(vy[window], t[window]) / (t[window][-1] - t[window][0])
+    shortfall = 1 - mean / 0.5
+    assert shortfall == pytest.approx(1 - 1 / finite_roller_factor(n), abs=0.005)
+
+
+# --- commands and odometry ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("model", SINGLE_ROLLER + SPINS + ["MecanumZigzagRollers"])
+def test_wheel_commands_are_eqs_8_9_of_the_commanded_body_velocity(model: str) -> None:
+    r, s = run(model), setup(model)
+    expected = s.geometry.inverse(r["vxRef"], r["vyRef"], r["OmegaRef"])
+    np.testing.assert_allclose(wheel_signals(r, "wRef", s.n_wheels), expected, rtol=1e-9, atol=1e-9)
+
+
+@pytest.mark.parametrize("model", ["MecanumZigzag", "KiwiZigzag"])
+def test_commanded_body_velocity_is_the_papers_manoeuvre(model: str) -> None:
+    r = run(model)
+    vx, vy, om = turn_while_translate(r.time)
+    for name, expected in (("vxRef", vx), ("vyRef", vy), ("OmegaRef", om)):
+        np.testing.assert_allclose(r[name], expected, atol=1e-9)
+
+
+@pytest.mark.parametrize("model", ["MecanumZigzag", "KiwiZigzag", "MecanumDiagonal", "KiwiSpin"])
+def test_forward_kinematics_of_the_wheel_speeds_is_the_body_velocity(model: str) -> None:
+    """Up to the wheels' slip: RMS within 1% of the largest speed once the start ramps are over."""
+    r, s = run(model), setup(model)
+    steady = r.time >= 1.0  # after the start ramps, whose accelerations the wheels slip for
+    vx, vy, om = (v[steady] for v in s.geometry.forward(wheel_signals(r, "omega", s.n_wheels)))
+    sim = {n: r[f"{PLATFORM}.{n}"][steady] for n in ("vx", "vy", "Omega")}
+    arm = np.max(np.abs(s.wheel_positions))
+    scale = max(np.max(np.hypot(sim["vx"], sim["vy"])), arm * np.max(np.abs(sim["Omega"])))
+    for got, want, lever in ((vx, sim["vx"], 1.0), (vy, sim["vy"], 1.0), (om, sim["Omega"], arm)):
+        error = np.abs(got - want) * lever
+        assert np.sqrt(np.mean(error ** 2)) < 0.01 * scale
+        assert np.max(error) < 0.05 * scale  # at the zigzag's corners the acceleration steps: slip builds up
+
+
+def test_odometry_block_is_the_least_squares_inverse_of_eq8() -> None:
+    r = run("MecanumIncompatible")
+    g = setup("MecanumIncompatible").geometry
+    measured = wheel_signals(r, "omega", 4)
+    vx, vy, om = g.forward(measured)
+    np.testing.assert_allclose(r["odometry.vx"], vx, atol=1e-9)
+    np.testing.assert_allclose(r["odometry.vy"], vy, atol=1e-9)
+    np.testing.assert_allclose(r["odometry.Omega"], om, atol=1e-9)
+    np.testing.assert_allclose(r["odometry.residual"], g.residual(measured), atol=1e-9)
+
+
+def test_pure_strafe_moves_sideways_with_the_sign_of_eq8() -> None:
+    r = run("MecanumStrafe")
+    w = wheel_signals(r, "wRef", 4)[:, -1]
+    assert w[0] > 0 and w[2] > 0 and w[1] < 0 and w[3] < 0  # wheels 1, 3 forward; 2, 4 backward
+    assert r.final(f"{PLATFORM}.y") > 2.0  # 0.5 m/s to the left for 4.75 s
+    assert abs(r.final(f"{PLATFORM}.x")) < 0.01 * r.final(f"{PLATFORM}.y")
+
+
+@pytest.mark.parametrize("model", SPINS)
+def test_spin_in_place_stays_in_place(model: str) -> None:
+    r = run(model)
+    assert r.time[-1] == pytest.approx(10.0)
+    drift = np.hypot(r[f"{PLATFORM}.x"], r[f"{PLATFORM}.y"])
+    assert np.max(drift) < 0.01
+    _, m = evaluate(r, setup(model))
+    assert m.max_heading_error_deg < SRW_HEADING_DEG
+    assert r.final(f"{PLATFORM}.psi") > 4.0  # it did spin
+
+
+# --- statics -------------------------------------------------------------------------------------
+
+
+def _centre_of_mass(p: dict[str, float], positions: np.ndarray) -> tuple[float, np.ndarray]:
+    """Total mass and centre of mass (x, y) from the parameters: chassis, wheels at their centres, the load."""
+    m_body, m_wheel, m_load = p[f"{PLATFORM}.mBody"], p[f"{PLATFORM}.mWheel"], p[f"{PLATFORM}.mLoad"]
+    r_body = np.array([p[f"{PLATFORM}.rBody[{k}]"] for k in (1, 2)])
+    r_load = np.array([p[f"{PLATFORM}.rLoad[{k}]"] for k in (1, 2)])
+    total = m_body + len(positions) * m_wheel + m_load
+    return total, (m_body * r_body + m_wheel * positions.sum(axis=0) + m_load * r_load) / total
+
+
+def expected_wheel_loads(total: float, com: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Wheel loads of a rigid body at rest on supports of equal stiffness.
+
+    Force and moment balance: sum F = m*g, sum F*x = m*g*xc, sum F*y = m*g*yc.
+    Three supports determine the loads; four do not, and equal linear contact
+    springs under a rigid chassis resolve it: the deflections, hence the
+    loads, are linear in the support positions, F_i = a + b*x_i + c*y_i.
+    """
+    basis = np.column_stack([np.ones(len(positions)), positions])
+    coefficients = np.linalg.solve(basis.T @ basis, np.array([1.0, com[0], com[1]]) * total * G)
+    return basis @ coefficients
+
+
+STATICS = {
+    "mecanum-default-load": ("MecanumOffCentreLoad", {}),
+    "mecanum-other-load": ("MecanumOffCentreLoad", {"platform.mLoad": 80.0, "platform.rLoad[1]": -0.3,
+                                                    "platform.rLoad[2]": 0.1}),
+    "kiwi-default-load": ("KiwiOffCentreLoad", {}),
+    "kiwi-other-load": ("KiwiOffCentreLoad", {"platform.mLoad": 3.0, "platform.rLoad[1]": -0.05,
+                                              "platform.rLoad[2]": -0.1}),
+}
+
+
+@pytest.mark.parametrize("case", list(STATICS))
+def test_wheel_loads_at_rest(case: str) -> None:
+    model, params = STATICS[case]
+    r = run(model, params | {"command.vx0": 0.0}, stop_time=3.0)
+    s = setup(model)
+    p = parameters_of(build_fmu(EX + model).fmu) | params
+    total, com = _centre_of_mass(p, s.wheel_positions)
+    loads = np.array([r.final(f"{PLATFORM}.Fz[{i}]") for i in range(1, s.n_wheels + 1)])
+    assert loads.sum() == pytest.approx(total * G, rel=0.005)
+    np.testing.assert_allclose(loads, expected_wheel_loads(total, com, s.wheel_positions), rtol=0.02)
+    assert np.ptp(loads) > 0.05 * loads.mean()  # the load is off centre: the loads differ
+
+
+# --- slip, lock, lift-off -------------------------------------------------------------------------
+
+
+def test_incompatible_command_slips_and_simulates() -> None:
+    r = run("MecanumIncompatible")
+    assert r.time[-1] == pytest.approx(5.0)
+    assert r.final("commanded.residual") == pytest.approx(-0.25, abs=1e-9)  # R*(5 - 5 - 5 - 5)/4
+    s = setup("MecanumIncompatible")
+    slip = wheel_signals(r, "omega", 4) - s.geometry.inverse(r[f"{PLATFORM}.vx"], r[f"{PLATFORM}.vy"],
+                                                             r[f"{PLATFORM}.Omega"])
+    assert np.min(np.max(np.abs(slip[:, r.time > 1.0]), axis=1)) > 0.5  # every wheel slips (rad/s)
+    for name in r.names:
+        assert np.all(np.isfinite(r[name])), name
+
+
+def test_locked_wheel_simulates() -> None:
+    r = run("MecanumIncompatible", {"commandedSpeeds.w0[1]": 5.0, "commandedSpeeds.w0[2]": 5.0,
+                                    "commandedSpeeds.w0[3]": 5.0, "commandedSpeeds.w0[4]": 0.0})
+    assert r.time[-1] == pytest.approx(5.0)
+    assert np.max(np.abs(r[f"{PLATFORM}.omega[4]"])) < 1e-12
+    assert r.final(f"{PLATFORM}.x") > 0.5  # the others still push it forward
+
+
+def test_one_wheel_lifts_off_and_the_platform_rests_on_three() -> None:
+    """A heavy load far towards the front left (still inside the wheels' rectangle) unloads wheel 4 completely."""
+    params = {"platform.mLoad": 150.0, "platform.rLoad[1]": 1.05, "platform.rLoad[2]": 0.6}
+    r = run("MecanumOffCentreLoad", params)
+    assert r.time[-1] == pytest.approx(5.0)
+    assert not r.warnings  # the centre of mass is inside the support polygon
+    assert np.max(r[f"{PLATFORM}.Fz[4]"][r.time > 1.0]) == 0.0
+    at_rest = run("MecanumOffCentreLoad", params | {"command.vx0": 0.0}, stop_time=3.0)
+    loads = np.array([at_rest.final(f"{PLATFORM}.Fz[{i}]") for i in range(1, 5)])
+    s = setup("MecanumOffCentreLoad")
+    total, com = _centre_of_mass(parameters_of(build_fmu(EX + "MecanumOffCentreLoad").fmu) | params, s.wheel_positions)
+    assert loads[3] == 0.0
+    np.testing.assert_allclose(loads[:3], expected_wheel_loads(total, com, s.wheel_positions[:3]), rtol=0.02)
+
+
+# --- swapping the wheels --------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("kind", ["Mecanum", "Kiwi"])
+def test_swapping_the_wheel_type_is_one_redeclare(kind: str) -> None:
+    base = library.get_class(f"{EX}BaseClasses.Partial{kind}RollersExample")
+    code = " ".join(mask(base.path.read_text(encoding="utf-8")).split())  # strings and comments blanked
+    assert code.count("redeclare") == 1
+    assert "redeclare OmniWheels.Wheels.IndividualRollerWheel wheel" in code
+    rollers = run(f"{kind}ZigzagRollers", stop_time=0.05)
+    single = run(f"{kind}Zigzag", stop_time=0.05)
+    n_wheels = 4 if kind == "Mecanum" else 3
+    for i in range(1, n_wheels + 1):
+        assert all(f"{PLATFORM}.wheel[{i}].w[{j}]" in rollers for j in range(1, 7))  # the rollers' spins
+        assert f"{PLATFORM}.wheel[{i}].w[1]" not in single
+        assert f"{PLATFORM}.wheel[{i}].tire.fz" in single
+
+
+# --- bad input: an assert naming the parameter and its range -------------------------------------
+
+BAD = {
+    "L": ("MecanumStraight", {"platform.L": -0.5}, "L = -0.5 m is invalid: the half wheelbase must be > 0"),
+    "W": ("MecanumStraight", {"platform.W": 0.0}, "W = 0 m is invalid: the half track must be > 0"),
+    "R": ("MecanumStraight", {"platform.R": -0.1}, "R = -0.1 m is invalid: the wheel radius must be > 0"),
+    "r": ("KiwiStraight", {"platform.r": 0.0},
+          "r = 0 m is invalid: the distance of the wheels from the centre must be > 0"),
+    "rollerAngle": ("MecanumStraight", {"platform.rollerAngle": 0.0},
+                    "rollerAngle = 0 rad is invalid: a Mecanum platform needs 0 < rollerAngle < pi/2"),
+    "mBody": ("MecanumStraight", {"platform.mBody": 0.0}, "mBody = 0 kg is invalid: the chassis mass must be > 0"),
+    "mWheel": ("KiwiStraight", {"platform.mWheel": -1.0}, "mWheel = -1 kg is invalid: the wheel mass must be >= 0"),
+    "mLoad": ("MecanumStraight", {"platform.mLoad": -5.0}, "mLoad = -5 kg is invalid: the load mass must be >= 0"),
+    "J": ("KiwiStraight", {"platform.J": 0.0}, "J = 0 kg.m2 is invalid: the wheel inertia must be > 0"),
+    "IBody-not-positive-definite": ("MecanumStraight", {"platform.IBody[1,1]": -1.0},
+                                    "IBody is invalid: the inertia tensor must be positive definite"),
+    "IBody-not-symmetric": ("KiwiStraight", {"platform.IBody[1,2]": 0.1},
+                            "IBody is invalid: the inertia tensor must be symmetric"),
+    "kiwi-mount-table": ("KiwiStraight", {"platform.wheelAngles[1]": 0.6},
+                         "wheelAngles[1] = 0.6 rad does not match the layout of eq. (9)"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD))
+def test_bad_parameter_stops_the_simulation_with_its_name_and_range(case: str) -> None:
+    model, params, message = BAD[case]
+    with pytest.raises(SimulationError) as info:
+        simulate_model(EX + model, params=params, stop_time=0.01)
+    assert "assertion failed at t = 0" in str(info.value)
+    assert message in str(info.value)
+
+
+def test_load_outside_the_support_polygon_warns_and_goes_on() -> None:
+    r = simulate_model(EX + "KiwiStraight", params={"platform.mLoad": 20.0, "platform.rLoad[1]": -0.6}, stop_time=0.05)
+    assert r.time[-1] == pytest.approx(0.05)
+    assert len(r.warnings) == 1
+    assert "outside the support polygon of the wheels: the platform may tip" in r.warnings[0]
+    assert "warning at t = 0" in r.warnings[0]
+
+
+@pytest.fixture(scope="module")
+def variants(tmp_path_factory) -> Path:
+    """A copy of the library with platform variants that no run-time parameter can express."""
+    root = tmp_path_factory.mktemp("platform-variants") / "OmniWheels"
+    shutil.copytree(library.LIBRARY_ROOT, root)
+    examples = root / "Examples"
+    sources = {
+        "MecanumBadTable": (
+            "extends OmniWheels.Examples.MecanumStraight(platform(wheelPositions="
+            "{{-0.5, 0.4}, {0.6, 0.4}, {0.5, -0.4}, {-0.5, -0.4}}));"),
+        "KiwiFourWheels": "extends OmniWheels.Examples.KiwiStraight(platform(nWheels=4));",
+    }
+    for name, body in sources.items():
+        (examples / f"{name}.mo").write_text(
+            f'within OmniWheels.Examples;\nmodel {name} "A variant of a platform example for a bad-input test"\n'
+            f"  {body}\n  annotation (experiment(StopTime=0.01));\nend {name};\n", encoding="utf-8")
+        with (examples / "package.order").open("a", encoding="utf-8") as order:
+            order.write(name + "\n")
+    return root / "package.mo"
+
+
+def test_mecanum_mount_table_that_breaks_eq8_stops_the_simulation(variants: Path) -> None:
+    with pytest.raises(SimulationError) as info:
+        simulate_model(EX + "MecanumBadTable", library_file=variants)
+    assert "wheelPositions[2, :] = {0.6, 0.4} m" in str(info.value)
+    assert "do not match the Mecanum layout of eq. (8): wheel 2 must be at {0.5, 0.4} m" in str(info.value)
+
+
+def test_kiwi_wheel_count_other_than_three_is_refused(variants: Path) -> None:
+    with pytest.raises(CompileError) as info:
+        simulate_model(EX + "KiwiFourWheels", library_file=variants)
+    assert "nWheels" in str(info.value)
