@@ -234,6 +234,11 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
     ts, xs, ps, ds = Sym.sym("t"), Sym.sym("x", len(x)), Sym.sym("p", len(p)), Sym.sym("d", len(flat.reinits))
     outs = sx_full(ts, xs, ps, ds)
     outs = list(outs) if isinstance(outs, (list, tuple)) else [outs]
+    # Common subexpressions: the substitutions of the sorted assignments rebuild
+    # the same subexpressions many times over (a carrier's axes once per roller
+    # and per use); merged, the derivatives of the 4x6-roller forklift shrink
+    # from 133k to 8k operations, and so do the Jacobian and the compile time.
+    outs = ca.cse(outs)
     f_xdot, f_z, f_y, f_xnew, f_dnew, f_x0 = outs
     # Parameter-only work, once: q holds what depends on p alone.
     if len(p):
@@ -250,7 +255,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
             break
         qv = ca.substitute(qv, qs, qv)
     e_xdot, e_z, e_y, e_xnew, e_dnew = extracted
-    jac = ca.jacobian(e_xdot, xs) if len(x) else Sym(0, 0)
+    jac = ca.cse(ca.jacobian(e_xdot, xs)) if len(x) else Sym(0, 0)
 
     funcs = [
         ca.Function("ow_pre", [ps], [qv]),
