@@ -3,7 +3,9 @@
 :func:`simulate_cs` instantiates a compiled FMU (:mod:`harness.fmu.compiled`)
 as a Co-Simulation slave through fmpy's low-level API, sets the parameters
 and the solver settings (``solver.tolerance``, ``solver.maxStep``), and calls
-``doStep`` once per output interval.  Event times come from the FMU's
+``doStep`` once per output interval, from a small C loop
+(:mod:`harness.fmu.driver`) that reads the outputs into one table, so that no
+Python runs between output points (from Python where no C compiler is at hand).  Event times come from the FMU's
 ``logEvents`` log category, the solver's counters from its ``solver.*``
 variables (``Result.stats``).  Any failure inside the FMU (an assertion, a
 CVODE error, invalid settings) is logged by the FMU with the model, the time
@@ -23,6 +25,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 
 from harness.errors import SimulationError
+from harness.fmu import driver
 from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.result import Result
 from harness.simulate import EventLog, SolverOptions
@@ -137,7 +140,7 @@ def simulate_cs(
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, events) -> Result:
+def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, events, use_driver=True) -> Result:
     t0, t1 = options.start_time, options.stop_time
     interval = options.interval()
     get = slave.getFloat64 if is_fmi3 else slave.getReal
@@ -173,20 +176,28 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, ev
             slave.setupExperiment(tolerance=options.tolerance, startTime=t0, stopTime=t1)
             slave.enterInitializationMode()
         slave.exitInitializationMode()
-        times.append(t)
-        rows.append(read())
         n_steps = int(np.ceil((t1 - t0) / interval - 1e-9)) if t1 > t0 else 0
-        for k in range(1, n_steps + 1):
-            t_next = min(t0 + k * interval, t1)
-            slave.doStep(t, t_next - t)
-            t = t_next
+        table = _drive(slave, is_fmi3, t0, t1, interval, n_steps, buffer, n_out) if use_driver else None
+        if table is not None:
+            times = [min(t0 + k * interval, t1) for k in range(n_steps + 1)]
+            rows = list(table)
+            t = t1
+        else:
             times.append(t)
             rows.append(read())
+            for k in range(1, n_steps + 1):
+                t_next = min(t0 + k * interval, t1)
+                slave.doStep(t, t_next - t)
+                t = t_next
+                times.append(t)
+                rows.append(read())
         integration = time.perf_counter() - started
         stats = _statistics(slave, is_fmi3, variables)
         stats["integration_seconds"] = integration
     except SimulationError:
         raise
+    except _StepFailed as error:
+        raise failure(str(error), error.t) from None
     except Exception as error:  # noqa: BLE001 - fmpy raises a generic exception on an FMI error status
         raise failure(str(error), t) from None
     if events is not None:
@@ -194,6 +205,32 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, options, name, log, ev
     table = np.asarray(rows, dtype=float).reshape(len(times), n_out)
     return Result(np.asarray(times), {n: table[:, i] for i, n in enumerate(outputs)}, model=name, route=ROUTE,
                   stats=stats, warnings=list(log.warnings))
+
+
+class _StepFailed(Exception):
+    """The C output loop stopped on an error status at ``t``."""
+
+    def __init__(self, t: float) -> None:
+        super().__init__(f"doStep failed at t = {t:.9g}")
+        self.t = t
+
+
+def _drive(slave, is_fmi3: bool, t0: float, t1: float, interval: float, n_steps: int, buffer, n_out: int):
+    """The whole output loop in C (:mod:`harness.fmu.driver`): the table of outputs, or None without the driver."""
+    lib = driver.load()
+    if lib is None:
+        return None
+    table = np.zeros((n_steps + 1, n_out))
+    done = ctypes.c_long(0)
+    prefix = "fmi3" if is_fmi3 else "fmi2"
+    do_step = ctypes.cast(getattr(slave.dll, f"{prefix}DoStep"), ctypes.c_void_p)
+    get = ctypes.cast(getattr(slave.dll, f"{prefix}GetFloat64" if is_fmi3 else "fmi2GetReal"), ctypes.c_void_p)
+    run = lib.ow_drive_fmi3 if is_fmi3 else lib.ow_drive_fmi2
+    status = run(slave.component, do_step, get, t0, t1, interval, n_steps, ctypes.cast(buffer, ctypes.c_void_p),
+                 n_out, table.ctypes.data_as(ctypes.c_void_p), ctypes.byref(done))
+    if status:
+        raise _StepFailed(min(t0 + max(done.value - 1, 0) * interval, t1))
+    return table
 
 
 def _statistics(slave, is_fmi3, variables) -> dict[str, float]:

@@ -111,7 +111,7 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
         # Two compilers at once: the generated model (the long part) and the runtime.
         jobs = [subprocess.Popen(["gcc", *MODEL_CFLAGS, *includes, "-c", "model.c", "-o", "model.o"], cwd=work,
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)]
-        for src in ("ow_core", "ow_fmi2", "ow_fmi3"):
+        for src in ("ow_core", "ow_sparse", "ow_fmi2", "ow_fmi3"):
             _run(["gcc", *RUNTIME_CFLAGS, *includes, "-c", str(RUNTIME / f"{src}.c"), "-o", f"{src}.o"], work)
         output, _ = jobs[0].communicate()
         if jobs[0].returncode != 0:
@@ -123,7 +123,7 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
             # --exclude-libs keeps CVODE's symbols out of the dynamic table, so they cannot clash
             # with another SUNDIALS in the importing process (fmpy loads its own); -z defs makes
             # a missing symbol a link error instead of a load-time failure.
-            _run(["gcc", "-shared", "-o", str(so), "model.o", "ow_core.o", f"ow_fmi{version[0]}.o",
+            _run(["gcc", "-shared", "-o", str(so), "model.o", "ow_core.o", "ow_sparse.o", f"ow_fmi{version[0]}.o",
                   str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic", "-Wl,-z,defs",
                   "-static-libgcc"], work)
             binaries[version] = so

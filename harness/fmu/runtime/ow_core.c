@@ -21,11 +21,16 @@
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include "ow_sparse.h"
 
 #define M OW_MODEL
 /* Event iteration: more passes than this means the discrete values chatter. */
 #define OW_MAX_EVENT_ITERATIONS 100
 #define OW_MAX_SOLVER_STEPS 100000
+/* Below this many states the dense LU is as fast as any. */
+#define OW_SPARSE_MIN_STATES 24
 
 static double now_seconds(void) {
     struct timespec ts;
@@ -145,6 +150,11 @@ static void free_solver(ow_instance* inst) {
         SUNContext_Free(&ctx);
     }
     inst->cvode = inst->linsol = inst->matrix = inst->y = inst->abstol = inst->sunctx = NULL;
+    free(inst->sparse_pattern);
+    free(inst->jac_entry);
+    inst->sparse_pattern = NULL;
+    inst->jac_entry = NULL;
+    inst->sparse = 0;
 }
 
 void ow_free(ow_instance* inst) {
@@ -533,10 +543,22 @@ static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data
     inst->seconds_jac += now_seconds() - t0;
     inst->stats[OW_STAT_JACOBIANS]++;
     if (flag) return -1;
-    /* CasADi's compressed columns into CVODE's dense matrix. */
     const ow_int* sp = ow_jac_sparsity_out(0);
     ow_int nrow = sp[0], ncol = sp[1];
-    if (jac_is_dense()) {
+    if (inst->sparse) {
+        /* CVODE zeroes the matrix, pattern included, before it asks for the Jacobian. */
+        sunindextype* colptr = SM_INDEXPTRS_S(J);
+        sunindextype* rowind = SM_INDEXVALS_S(J);
+        realtype* data = SM_DATA_S(J);
+        for (ow_int c = 0; c <= ncol; c++) colptr[c] = (sunindextype)inst->sparse_pattern[c];
+        for (int k = 0; k < inst->sparse_nnz; k++) {
+            rowind[k] = (sunindextype)inst->sparse_pattern[ncol + 1 + k];
+            data[k] = 0.0;
+        }
+        int nz = jac_nnz();
+        for (int k = 0; k < nz; k++) data[inst->jac_entry[k]] = inst->jac_nz[k];
+    } else if (jac_is_dense()) {
+        /* CasADi's compressed columns into CVODE's dense matrix. */
         for (ow_int c = 0; c < ncol; c++) memcpy(SM_COLUMN_D(J, c), inst->jac_nz + c * nrow, sizeof(double) * nrow);
     } else {
         const ow_int* colind = sp + 2;
@@ -585,6 +607,57 @@ static void load_y(ow_instance* inst) {
     else y[0] = 0.0;
 }
 
+/* The sparse solver's plan when it pays (enough states, a sparse enough LU), else NULL
+ * (and the dense solver is used).  The pattern is the Jacobian's plus the diagonal. */
+static ow_sparse_plan* sparse_plan(ow_instance* inst) {
+    int n = M.n_states;
+    if (n < OW_SPARSE_MIN_STATES || jac_is_dense()) return NULL;
+    const ow_int* sp = ow_jac_sparsity_out(0);
+    const ow_int* colind = sp + 2;
+    const ow_int* row = sp + 3 + n;
+    int nz = jac_nnz();
+    long long* pattern = malloc(sizeof(long long) * (size_t)(n + 1 + nz + n));
+    int* entry = malloc(sizeof(int) * (size_t)(nz ? nz : 1));
+    if (!pattern || !entry) { free(pattern); free(entry); return NULL; }
+    long long* colptr = pattern;
+    long long* rowind = pattern + n + 1;
+    int count = 0;
+    for (int c = 0; c < n; c++) {
+        colptr[c] = count;
+        int diagonal = 0;
+        for (ow_int k = colind[c]; k < colind[c + 1]; k++) {
+            if (!diagonal && row[k] >= c) {
+                if (row[k] > c) rowind[count++] = c;  /* the diagonal, not in the Jacobian's pattern */
+                diagonal = 1;
+            }
+            entry[k] = count;
+            rowind[count++] = row[k];
+        }
+        if (!diagonal) rowind[count++] = c;
+    }
+    colptr[n] = count;
+    sunindextype* cp = malloc(sizeof(sunindextype) * (size_t)(n + 1));
+    sunindextype* ri = malloc(sizeof(sunindextype) * (size_t)(count ? count : 1));
+    ow_sparse_plan* plan = NULL;
+    if (cp && ri) {
+        for (int c = 0; c <= n; c++) cp[c] = (sunindextype)colptr[c];
+        for (int k = 0; k < count; k++) ri[k] = (sunindextype)rowind[k];
+        plan = ow_sparse_analyse(n, cp, ri);
+    }
+    free(cp);
+    free(ri);
+    /* The dense LU costs n^3/3 multiply-adds, without the sparse solver's indirection. */
+    if (plan && ow_sparse_flops(plan) > 0.25 * (double)n * n * n / 3.0) {
+        ow_sparse_plan_free(plan);
+        plan = NULL;
+    }
+    if (!plan) { free(pattern); free(entry); return NULL; }
+    inst->sparse_pattern = pattern;
+    inst->sparse_nnz = count;
+    inst->jac_entry = entry;
+    return plan;
+}
+
 static ow_status start_solver(ow_instance* inst) {
     int nx = M.n_states ? M.n_states : 1;
     SUNContext ctx = NULL;
@@ -604,8 +677,15 @@ static ow_status start_solver(ow_instance* inst) {
     if (flag >= 0) flag = CVodeSVtolerances(inst->cvode, inst->tolerance, (N_Vector)inst->abstol);
     if (flag >= 0 && M.n_event_indicators) flag = CVodeRootInit(inst->cvode, M.n_event_indicators, roots);
     if (flag >= 0) {
-        inst->matrix = SUNDenseMatrix(nx, nx, ctx);
-        inst->linsol = SUNLinSol_Dense((N_Vector)inst->y, (SUNMatrix)inst->matrix, ctx);
+        ow_sparse_plan* plan = sparse_plan(inst);
+        if (plan) {
+            inst->sparse = 1;
+            inst->matrix = SUNSparseMatrix(nx, nx, inst->sparse_nnz, CSC_MAT, ctx);
+            inst->linsol = ow_sparse_solver(ctx, plan);
+        } else {
+            inst->matrix = SUNDenseMatrix(nx, nx, ctx);
+            inst->linsol = SUNLinSol_Dense((N_Vector)inst->y, (SUNMatrix)inst->matrix, ctx);
+        }
         flag = (inst->matrix && inst->linsol) ? CVodeSetLinearSolver(inst->cvode, inst->linsol, inst->matrix) : -1;
     }
     if (flag >= 0 && M.n_states) flag = CVodeSetJacFn(inst->cvode, jacobian);

@@ -63,6 +63,10 @@ typedef struct ow_instance {
     void* abstol;
     void* matrix;
     void* linsol;
+    int sparse;                /* CVODE's matrix is sparse (CSC, ow_sparse.c's solver), else dense */
+    long long* sparse_pattern; /* CSC pattern of I - gamma*J: colptr[n+1] then rowind[nnz] */
+    int sparse_nnz;
+    int* jac_entry;            /* CasADi's Jacobian nonzero k -> entry of the CSC matrix */
     char solver_message[512];
 } ow_instance;
 
