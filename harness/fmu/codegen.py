@@ -78,7 +78,7 @@ class AssertionInfo:
 
 @dataclass
 class ModelCode:
-    """The variable table and the C source (CasADi's functions and the ``OW_MODEL`` table)."""
+    """The variable table and the C sources (CasADi's functions and the ``OW_MODEL`` table; ow_jac apart)."""
 
     identifier: str
     variables: list[Variable]
@@ -90,6 +90,7 @@ class ModelCode:
     indicator_offset: int
     expanded: bool
     counts: dict[str, int] = field(default_factory=dict)
+    jac_source: str = ""  # ow_jac alone, a translation unit of its own
 
     def of_kind(self, *kinds: str) -> list[Variable]:
         return [v for v in self.variables if v.kind in kinds]
@@ -268,17 +269,23 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         # ow_all, which depends (structurally) on every input.
         ca.Function("ow_start", [ps], [f_x0]) if expanded else ca.Function("ow_start", [pv], [vec(x0)]),
     ]
-    cg = ca.CodeGenerator(f"{identifier}_model.c", {"with_header": False, "casadi_real": "double",
-                                                     "casadi_int": "long long int"})
-    for f in funcs:
-        cg.add(f)
+    # Two translation units that gcc compiles side by side: the Jacobian (the largest
+    # function by far) and the rest.  CasADi's helpers are static in each.
+    def unit(name: str, members: list[ca.Function]) -> str:
+        cg = ca.CodeGenerator(f"{identifier}_{name}.c", {"with_header": False, "casadi_real": "double",
+                                                        "casadi_int": "long long int"})
+        for f in members:
+            cg.add(f)
+        return cg.dump()
+
+    jac_source = unit("jac", [f for f in funcs if f.name() == "ow_jac"])
     integers = [(name, len(variables) + k) for k, name in enumerate(STATISTICS)]
     info = _model_info(flat.name, token, variables, states, assertions, residuals, n_params=len(p),
                        state_offset=state_offset, out_offset=out_offset, n_out=n_out, n_z=len(z),
                        monitors=(out_offset + monitor_slice.start, monitor_slice.stop - monitor_slice.start),
                        n_d=len(flat.reinits), n_q=int(qs.numel()), seconds_vr=seconds.vr,
                        start_time=start_time, stop_time=stop_time)
-    source = cg.dump() + "\n" + info
+    source = unit("model", [f for f in funcs if f.name() != "ow_jac"]) + "\n" + info
     counts = {
         "states": len(x),
         "event_indicators": len(z),
@@ -289,7 +296,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         "nonlinear_blocks": sum(1 for b in em.blocks if not b.linear),
     }
     return ModelCode(identifier, variables, integers, source, len(x), len(z), state_offset, indicator_offset,
-                     expanded, counts)
+                     expanded, counts, jac_source)
 
 
 def _c_string(text: str) -> str:

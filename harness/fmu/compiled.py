@@ -106,16 +106,19 @@ def _run(cmd: list[str], cwd: Path) -> str:
 def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) -> dict[str, Path]:
     fmi_headers = Path(fmpy.__file__).parent / "c-code"
     (work / "model.c").write_text(code.c_source, encoding="utf-8")
+    (work / "jac.c").write_text(code.jac_source, encoding="utf-8")
     includes = ["-I", str(RUNTIME), "-I", str(sun.include), "-I", str(fmi_headers)]
     try:
-        # Two compilers at once: the generated model (the long part) and the runtime.
-        jobs = [subprocess.Popen(["gcc", *MODEL_CFLAGS, *includes, "-c", "model.c", "-o", "model.o"], cwd=work,
-                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)]
+        # The generated Jacobian and the rest of the model (the long parts) side by side, then the runtime.
+        jobs = [subprocess.Popen(["gcc", *MODEL_CFLAGS, *includes, "-c", f"{unit}.c", "-o", f"{unit}.o"], cwd=work,
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                for unit in ("jac", "model")]
         for src in ("ow_core", "ow_sparse", "ow_fmi2", "ow_fmi3"):
             _run(["gcc", *RUNTIME_CFLAGS, *includes, "-c", str(RUNTIME / f"{src}.c"), "-o", f"{src}.o"], work)
-        output, _ = jobs[0].communicate()
-        if jobs[0].returncode != 0:
-            raise RuntimeError(f"$ gcc model.c\n{output}"[-8000:])
+        for unit, job in zip(("jac", "model"), jobs):
+            output, _ = job.communicate()
+            if job.returncode != 0:
+                raise RuntimeError(f"$ gcc {unit}.c\n{output}"[-8000:])
         binaries = {}
         for version in VERSIONS:
             so = work / f"fmi{version[0]}" / f"{code.identifier}.so"
@@ -123,7 +126,7 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
             # --exclude-libs keeps CVODE's symbols out of the dynamic table, so they cannot clash
             # with another SUNDIALS in the importing process (fmpy loads its own); -z defs makes
             # a missing symbol a link error instead of a load-time failure.
-            _run(["gcc", "-shared", "-o", str(so), "model.o", "ow_core.o", "ow_sparse.o", f"ow_fmi{version[0]}.o",
+            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o", "ow_core.o", "ow_sparse.o", f"ow_fmi{version[0]}.o",
                   str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic", "-Wl,-z,defs",
                   "-static-libgcc"], work)
             binaries[version] = so
