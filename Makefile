@@ -3,7 +3,7 @@ VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
 
-.PHONY: all venv test demo bench clean distclean
+.PHONY: all venv test demo bench bench-smoke clean distclean
 
 all: test
 
@@ -22,8 +22,17 @@ test: $(VENV)/.installed
 demo: $(VENV)/.installed
 	$(PY) -m harness demo --out build/demo
 
-bench: $(VENV)/.installed
+# The bench's extra (MuJoCo) is installed here only, never by make test.
+$(VENV)/.bench-installed: requirements-bench.txt $(VENV)/.installed
+	$(PY) -m pip install --quiet -r requirements-bench.txt
+	touch $@
+
+bench: $(VENV)/.bench-installed
 	$(PY) -m harness.bench
+
+# CI: one short example on the cs route, no sweep, no MuJoCo (keeps the script working; no timing asserted).
+bench-smoke: $(VENV)/.installed
+	$(PY) -m harness.bench --smoke
 
 clean:
 	rm -rf build .pytest_cache

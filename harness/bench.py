@@ -1,102 +1,254 @@
-"""Benchmark: real-time factors of the simulation routes (``make bench``).
+"""Benchmark (``make bench``): what each route costs on every example, the roller-count sweep, MuJoCo beside it.
 
-Prints, per model, the best of ``--repeat`` wall-clock times of Rumoca's
-native simulation, of the FMU route (the FMU built beforehand, so that
-only integration is timed) and of the cs route (the compiled Co-Simulation
-FMU's own CVODE; the integration as the route times it), the real-time factor
-of each (model time / wall time; above 1 is faster than real time) and the
-ratio fmu/native.  Speed is measured
-here, never asserted in the tests: a busy machine would make such tests flaky.
+For every example and route (:mod:`harness.routes`): build time, wall time of
+the simulation (median of ``--repeat``, default 5; the cs route's integration
+as the route times it, without unpacking the FMU), real-time factor (model
+time / wall time), states and event indicators; for the platform examples also
+the trajectory error against the kinematic reference (eqs. 8/9; the
+finite-roller k(n) one for individual-roller Mecanum wheels), printed next to
+the time.  Then the cost of the individual-roller forklift (cs route, 10 s of
+the zigzag) for nRollers = 3..16, as a plot; then MuJoCo models of the same
+forklift and kiwi platform with roller bodies (:mod:`harness.mujoco_models`,
+bench-only dependency), run in the same process, with the ratio of real-time
+factors and each one's deviation from eqs. (8)/(9) and from the finite-roller
+reference.  Everything goes into ``build/bench/bench.json`` and
+``build/bench/rollers.png``.
+
+``--smoke`` (``make bench-smoke``, for CI): one short example, the cs route,
+no sweep, no MuJoCo.  Speed is measured here, never asserted in the tests.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import math
+import statistics
+import sys
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
 
-from harness import library, native
+from harness import library, platforms, routes
 from harness.errors import HarnessError
-from harness.cosim import simulate_cs
-from harness.fmu import build_compiled, build_fmu
-from harness.simulate import SolverOptions, simulate_fmu
+from harness.kinematics import MecanumGeometry, finite_roller_factor, integrate_pose, tracking_metrics, \
+    turn_while_translate
+
+OUT = library.REPO_ROOT / "build" / "bench"
+SWEEP_MODEL = "OmniWheels.Examples.MecanumZigzagRollers"
+MANOEUVRE = 10.0  # s of the paper's zigzag
+INTERVAL = 0.01
+SMOKE_MODEL = "OmniWheels.Examples.MecanumStraight"
+BENCH_ROUTES = ("native", "fmu", "cs")
 
 
 @dataclass
-class Timing:
+class Row:
     model: str
+    route: str
     model_time: float
-    build_s: float
-    native_s: float | None
-    fmu_s: float
-    cs_s: float
-    cs_build_s: float
+    build_s: float | None = None
+    wall_s: float | None = None  # median
+    states: int | None = None
+    event_indicators: int | None = None
+    position_error: float | None = None  # max position error / path length
+    heading_error_deg: float | None = None
+    stats: dict[str, float] = field(default_factory=dict)
+    error: str | None = None
 
     @property
-    def native_rtf(self) -> float | None:
-        return None if self.native_s is None else self.model_time / self.native_s
-
-    @property
-    def fmu_rtf(self) -> float:
-        return self.model_time / self.fmu_s
-
-    @property
-    def cs_rtf(self) -> float:
-        return self.model_time / self.cs_s
+    def rtf(self) -> float | None:
+        return None if not self.wall_s else self.model_time / self.wall_s
 
 
-def _best(run, repeat: int) -> float:
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        run()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
-def measure(model: str, repeat: int = 3) -> Timing:
-    exp = native.experiment_of(model)
+def _timed(model: str, route: str, options: routes.Options) -> tuple[float, object]:
     t0 = time.perf_counter()
-    info = build_fmu(model)
-    build_s = time.perf_counter() - t0 if not info.cached else info.seconds
-    options = SolverOptions(exp.start_time, exp.stop_time, exp.interval, exp.rtol)
-    fmu_s = _best(lambda: simulate_fmu(info.fmu, options, model=model), repeat)
-    compiled = build_compiled(model)
-    cs_s = min(simulate_cs(compiled.fmu("3.0"), options, model=model).stats["integration_seconds"]
-               for _ in range(repeat))
+    result = routes.simulate(model, route, options)
+    wall = time.perf_counter() - t0
+    return float(result.stats.get("integration_seconds", wall)), result
+
+
+def _tracking(result, build: routes.Build | None) -> tuple[float | None, float | None]:
+    if build is None or build.fmu is None:
+        return None, None
+    parameters = platforms.parameters_of(build.fmu)
+    if not platforms.is_platform_example(parameters):
+        return None, None
     try:
-        native.load(model)  # compile once, time the simulation only
-        native_s: float | None = _best(lambda: native.simulate(model), repeat)
-    except HarnessError:
-        native_s = None  # e.g. a DAE of index above one, which Rumoca's simulator does not reduce
-    return Timing(model, exp.stop_time - exp.start_time, build_s, native_s, fmu_s, cs_s, compiled.seconds)
+        _, metrics = platforms.evaluate(result, platforms.setup_of(parameters))
+    except KeyError:
+        return None, None
+    return metrics.relative_position_error, metrics.max_heading_error_deg
+
+
+def measure(model: str, route: str, repeat: int, options: routes.Options, stop_time: float) -> Row:
+    row = Row(model, route, stop_time)
+    try:
+        build = routes.prepare(model, route, options)
+        row.build_s = build.seconds
+        row.states, row.event_indicators = build.states, build.event_indicators
+        walls, result = [], None
+        for _ in range(repeat):
+            wall, result = _timed(model, route, options)
+            walls.append(wall)
+        row.wall_s = statistics.median(walls)
+        row.stats = {k: float(v) for k, v in getattr(result, "stats", {}).items()}
+        cs_build = build if build.fmu is not None else None
+        if cs_build is None:
+            try:
+                cs_build = routes.prepare(model, "cs", options)
+            except HarnessError:
+                cs_build = None
+        row.position_error, row.heading_error_deg = _tracking(result, cs_build)
+    except HarnessError as error:
+        row.error = str(error).splitlines()[0]
+    return row
+
+
+def sweep(counts: list[int], repeat: int) -> list[dict]:
+    """cs-route cost of the individual-roller forklift against nRollers."""
+    out = []
+    for n in counts:
+        options = routes.Options(stop_time=MANOEUVRE, modifiers={"nRollers": n})
+        row = measure(SWEEP_MODEL, "cs", repeat, options, MANOEUVRE)
+        out.append({"nRollers": n, **asdict(row), "rtf": row.rtf})
+        _print_row(row, f"nRollers={n}")
+    return out
+
+
+def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) -> list[dict]:
+    """The forklift and the kiwi in MuJoCo with roller bodies, against our cs route on the same manoeuvre."""
+    try:
+        from harness import mujoco_models
+    except ImportError as error:  # pragma: no cover - the bench extra is missing
+        print(f"MuJoCo: not run ({error}; pip install -r requirements-bench.txt)")
+        return []
+    out = []
+    for model in ("OmniWheels.Examples.MecanumZigzagRollers", "OmniWheels.Examples.KiwiZigzagRollers"):
+        ours = rows.get((model, "cs"))
+        try:
+            build = routes.prepare(model, "cs", routes.Options(stop_time=MANOEUVRE))
+        except HarnessError as error:
+            print(f"MuJoCo {model}: our build failed: {error}")
+            continue
+        parameters = platforms.parameters_of(build.fmu)
+        setup = platforms.setup_of(parameters)
+        run = mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL)
+        vx, vy, om = turn_while_translate(run.t)
+        w = setup.geometry.inverse(vx, vy, om)
+        finite = (MecanumGeometry(setup.geometry.L, setup.geometry.W, setup.geometry.R, setup.geometry.roller_angle,
+                                  finite_roller_factor(n_rollers)) if setup.kind == "mecanum" else setup.geometry)
+        entry: dict = {"model": model, "nRollers": n_rollers, "mujoco_seconds": run.seconds,
+                       "mujoco_rtf": MANOEUVRE / run.seconds, "mujoco_steps": run.steps,
+                       "timestep": mujoco_models.TIMESTEP}
+        for label, geometry in (("plain", setup.geometry), ("finite_roller", finite)):
+            ref = integrate_pose(run.t, *geometry.forward(w))
+            m = tracking_metrics(ref, run.t, run.x, run.y, run.psi, run.wheel_speeds, run.body_velocity, geometry)
+            entry[f"mujoco_position_error_{label}"] = m.relative_position_error
+            entry[f"mujoco_heading_error_deg_{label}"] = m.max_heading_error_deg
+        if ours is not None and ours.rtf:
+            entry["ours_rtf"] = ours.rtf
+            entry["rtf_ratio_ours_over_mujoco"] = ours.rtf / entry["mujoco_rtf"]
+            entry["ours_position_error"] = ours.position_error
+        out.append(entry)
+        print(f"MuJoCo {model.rsplit('.', 1)[-1]} ({n_rollers} rollers, {mujoco_models.TIMESTEP * 1e3:g} ms): "
+              f"RTF {entry['mujoco_rtf']:.1f}; off eq. (8)/(9) {100 * entry['mujoco_position_error_plain']:.2f}%, "
+              f"off finite-roller {100 * entry['mujoco_position_error_finite_roller']:.2f}% of path"
+              + (f"; ours (cs) RTF {entry['ours_rtf']:.1f}, ratio {entry['rtf_ratio_ours_over_mujoco']:.2f}"
+                 if "ours_rtf" in entry else ""))
+    return out
+
+
+def _fmt(v: float | None, spec: str) -> str:
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)
+
+
+def _print_row(row: Row, label: str | None = None) -> None:
+    name = label or row.model.replace("OmniWheels.", "")
+    if row.error:
+        print(f"{name:46s} {row.route:6s} failed: {row.error}")
+        return
+    err = "" if row.position_error is None else \
+        f"  err {100 * row.position_error:.3f}% / {row.heading_error_deg:.3f} deg"
+    print(f"{name:46s} {row.route:6s} {row.model_time:5.1f} {_fmt(row.build_s, '8.2f')} {_fmt(row.wall_s, '9.4f')} "
+          f"{_fmt(row.rtf, '9.1f')} {_fmt(row.states, '6d')} {_fmt(row.event_indicators, '5d')}{err}")
+
+
+def plot_sweep(points: list[dict], path: Path) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    good = [p for p in points if p.get("wall_s")]
+    if not good:
+        return None
+    fig, ax = plt.subplots(figsize=(6, 4))
+    n = [p["nRollers"] for p in good]
+    ax.plot(n, [p["wall_s"] for p in good], "o-", label="wall time, cs route (s)")
+    if all(p["stats"].get("rhsEvaluations") for p in good):
+        ax2 = ax.twinx()
+        ax2.plot(n, [p["stats"]["steps"] / 1e3 for p in good], "s--", color="tab:orange", label="steps (1000)")
+        ax2.set_ylabel("CVODE steps (thousands)")
+        ax2.legend(loc="lower right")
+    ax.set_xlabel("rollers per wheel")
+    ax.set_ylabel(f"wall time for {MANOEUVRE:g} s of the zigzag (s)")
+    ax.set_title("Individual-roller Mecanum forklift: cost against nRollers")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m harness.bench", description=__doc__.splitlines()[0])
-    p.add_argument("models", nargs="*", help="default: every simulatable model")
-    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("models", nargs="*", help="default: every example")
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--routes", default=",".join(BENCH_ROUTES), help="comma-separated (native, fmu, cs, openmodelica)")
+    p.add_argument("--rollers", default="3-16", help="nRollers of the sweep, e.g. 3-16 or 4,6,8 ('' for none)")
+    p.add_argument("--no-mujoco", action="store_true")
+    p.add_argument("--smoke", action="store_true", help="CI: one short example, cs route, no sweep, no MuJoCo")
+    p.add_argument("--out", type=Path, default=OUT)
     args = p.parse_args(argv)
-    models = args.models or [c.name for c in library.simulatable_models()]
-    print(f"{'model':58s} {'T/s':>6s} {'native s':>9s} {'RTF':>8s} {'fmu s':>8s} {'RTF':>8s} {'fmu/native':>10s}"
-          f" {'cs s':>8s} {'RTF':>8s}")
-    failures = 0
+    if args.smoke:
+        models, chosen, repeat, counts, mujoco = [SMOKE_MODEL], ["cs"], 1, [], False
+    else:
+        models = args.models or [c.name for c in library.simulatable_models() if ".Examples." in c.name]
+        chosen, repeat, mujoco = [r for r in args.routes.split(",") if r], args.repeat, not args.no_mujoco
+        counts = []
+        for part in filter(None, args.rollers.split(",")):
+            lo, _, hi = part.partition("-")
+            counts += list(range(int(lo), int(hi or lo) + 1))
+    args.out.mkdir(parents=True, exist_ok=True)
+    print(f"{'model':46s} {'route':6s} {'T/s':>5s} {'build s':>8s} {'wall s':>9s} {'RTF':>9s} {'states':>6s} "
+          f"{'ev.i.':>5s}  (wall: median of {repeat}; err: max position error / path, heading)")
+    rows: dict[tuple[str, str], Row] = {}
     for model in models:
-        try:
-            t = measure(model, args.repeat)
-        except HarnessError as error:
-            failures += 1
-            print(f"{model:58s} failed: {error}")
-            continue
-        if t.native_s is None:
-            native_cells = f"{'-':>9s} {'-':>8s}"
-            ratio = f"{'-':>10s}"
-        else:
-            native_cells = f"{t.native_s:9.3f} {t.native_rtf:8.1f}"
-            ratio = f"{t.fmu_s / t.native_s:10.2f}"
-        print(f"{model:58s} {t.model_time:6.2f} {native_cells} {t.fmu_s:8.3f} {t.fmu_rtf:8.1f} {ratio}"
-              f" {t.cs_s:8.4f} {t.cs_rtf:8.1f}  (build {t.build_s:.2f} s, compiled {t.cs_build_s:.2f} s)")
-    return 1 if failures else 0
+        exp = library.get_class(model).experiment
+        is_zigzag = "Zigzag" in model and not args.smoke
+        stop = MANOEUVRE if is_zigzag else (exp.stop_time - exp.start_time if exp else 1.0)
+        options = routes.Options(stop_time=MANOEUVRE if is_zigzag else None)
+        for route in chosen:
+            # The Python-loop ME route of a 10 s individual-roller run takes minutes: once is enough.
+            reps = 1 if (route in ("fmu", "native") and "Rollers" in model) else repeat
+            row = measure(model, route, reps, options, stop)
+            rows[(model, route)] = row
+            _print_row(row)
+    report: dict = {"created": time.strftime("%Y-%m-%d %H:%M:%S"), "python": sys.version.split()[0],
+                    "repeat": repeat, "rows": [{**asdict(r), "rtf": r.rtf} for r in rows.values()]}
+    if counts:
+        report["rollers"] = sweep(counts, repeat)
+        figure = plot_sweep(report["rollers"], args.out / "rollers.png")
+        if figure:
+            print(f"roller-count plot: {figure}")
+    if mujoco:
+        report["mujoco"] = mujoco_side_by_side(rows)
+    path = args.out / ("bench-smoke.json" if args.smoke else "bench.json")
+    path.write_text(json.dumps(report, indent=1))
+    print(f"results: {path}")
+    return 1 if any(r.error for r in rows.values()) else 0
 
 
 if __name__ == "__main__":

@@ -58,29 +58,13 @@ def cmd_build(args: argparse.Namespace) -> int:
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    from harness import native
-    from harness.cosim import simulate_model_cs
-    from harness.fmu import build_compiled, build_fmu
-    from harness.simulate import simulate_model
+    from harness import routes
 
-    params = _params(args.param)
-    if args.route == "fmu":
-        build_fmu(args.model, library_file=args.library)  # so that the time below is the simulation's
-    elif args.route == "cs":
-        build_compiled(args.model, library_file=args.library)
-    else:
-        native.load(args.model, library_file=args.library)
+    options = routes.Options(stop_time=args.stop_time, tolerance=args.tolerance, max_step=args.max_step,
+                             params=_params(args.param), fmi_version=args.fmi_version, library_file=args.library)
+    routes.prepare(args.model, args.route, options)  # so that the time below is the simulation's
     t0 = time.perf_counter()
-    if args.route == "native":
-        result = native.simulate(args.model, stop_time=args.stop_time, tolerance=args.tolerance, params=params,
-                                 library_file=args.library)
-    elif args.route == "cs":
-        result = simulate_model_cs(args.model, stop_time=args.stop_time, tolerance=args.tolerance,
-                                   max_step=args.max_step, params=params, library_file=args.library,
-                                   version=args.fmi_version)
-    else:
-        result = simulate_model(args.model, stop_time=args.stop_time, tolerance=args.tolerance,
-                                max_step=args.max_step, params=params, library_file=args.library)
+    result = routes.simulate(args.model, args.route, options)
     seconds = time.perf_counter() - t0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -163,9 +147,10 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(run=cmd_build)
     s = sub.add_parser("simulate", help="simulate a model and write its result as CSV")
     s.add_argument("model")
-    s.add_argument("--route", choices=["fmu", "cs", "native"], default="fmu",
+    s.add_argument("--route", choices=["fmu", "cs", "native", "openmodelica"], default="fmu",
                    help="fmu: CasADi ME FMU in the harness's Python CVode loop; cs: the compiled Co-Simulation "
-                        "FMU with CVODE inside (Python only between output points); native: Rumoca's simulator")
+                        "FMU with CVODE inside (no Python between output points); native: Rumoca's simulator; "
+                        "openmodelica: omc (where it is on PATH)")
     s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0", help="cs route: which compiled FMU")
     s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
     s.add_argument("--stop-time", type=float, default=None)

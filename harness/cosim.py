@@ -259,11 +259,11 @@ def simulate_model_cs(
     modifiers: Mapping[str, float] | None = None,
 ) -> Result:
     """Build (or reuse) the compiled FMUs of ``model`` and run one; defaults from its experiment annotation."""
-    from harness import native
+    from harness import frontend
     from harness.fmu import build_compiled
 
     try:
-        t0, t1, dt, rtol = native.experiment_of(model, library_file=library_file).resolve(
+        t0, t1, dt, rtol = frontend.experiment_of(model, library_file=library_file).resolve(
             start_time, stop_time, interval, tolerance)
     except ValueError as exc:
         raise SimulationError(model, ROUTE, str(exc)) from None

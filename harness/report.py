@@ -56,6 +56,9 @@ __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "com
 VERIFICATION_PACKAGE = "OmniWheels.Verification"
 LIBRARY_PREFIX = "OmniWheels."
 ROUTES = ("native", "fmu")
+# The FMU column of the demo: the compiled Co-Simulation FMU (harness.routes "cs"), faster than the
+# CasADi ME FMU in the Python loop ("fmu") on every model; the ME route is checked against it by the tests.
+FMU_ROUTE = "cs"
 # csv-compare tolerance of the pass/fail tube (the Modelica Association default).
 TUBE_TOL = 2e-3
 # Points of the reference drawn inside each contact, which is shorter than an output interval.
@@ -210,11 +213,11 @@ def _dense_contact_times(contacts: list[tuple[float, float]], t0: float, t1: flo
 
 def _build(rep: ModelReport) -> BuildInfo | None:
     """Build (or fetch) the FMU of ``rep.model`` into the report; the BuildInfo, or None on failure."""
-    from harness import fmu as fmu_route
+    from harness import routes
 
     try:
         t = time.perf_counter()
-        info = fmu_route.build_fmu(rep.model)
+        info = routes.prepare(rep.model, FMU_ROUTE)
     except HarnessError as exc:
         rep.failures.append(f"build: {exc}")
         return None
@@ -232,12 +235,12 @@ def _simulate_routes(rep: ModelReport, built: bool, out_dir: Path, tolerance: fl
     reported). With *native_refusal_is_note*, a native-route error becomes a
     note ("native: not run — ...") instead of a failure.
     """
-    from harness import simulate
+    from harness import routes
 
     model = rep.model
     runs: dict[str, Callable[[], Result]] = {
         "native": lambda: native.simulate(model, tolerance=tolerance),
-        "fmu": lambda: simulate.simulate_model(model, tolerance=tolerance, events=fmu_events),
+        "fmu": lambda: routes.simulate(model, FMU_ROUTE, routes.Options(tolerance=tolerance), events=fmu_events),
     }
     for route in ROUTES:
         if route == "fmu" and not built:

@@ -399,11 +399,11 @@ def simulate_model(
     ``params`` are set in the FMU; ``modifiers`` are structural parameters
     (array sizes) that the FMU is built with (see :func:`harness.fmu.build_fmu`).
     """
-    from harness import native
+    from harness import frontend
     from harness.fmu import build_fmu
 
     try:
-        t0, t1, dt, rtol = native.experiment_of(model, library_file=library_file).resolve(
+        t0, t1, dt, rtol = frontend.experiment_of(model, library_file=library_file).resolve(
             start_time, stop_time, interval, tolerance)
     except ValueError as exc:
         raise SimulationError(model, "fmu", str(exc)) from None

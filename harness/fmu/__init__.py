@@ -12,21 +12,16 @@ from __future__ import annotations
 import hashlib
 import json
 import time
-from collections.abc import Mapping
 from pathlib import Path
 
-import rumoca
-
-from harness import library, native
-from harness.errors import CompileError
+from harness import frontend, library
 from harness.fmu.compiled import CompiledInfo, compiled_cache_key, export_compiled, paths_for, read_counts
 from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
 
 __all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE",
            "Modifiers"]
 
-Modifiers = Mapping[str, float]
-"""Values of structural parameters (array sizes such as nRollers), fixed when the FMU is built."""
+Modifiers = frontend.Modifiers
 
 
 def _modifier_tag(modifiers: Modifiers | None) -> str:
@@ -38,20 +33,7 @@ def _modifier_tag(modifiers: Modifiers | None) -> str:
 
 
 def _dae_of(model: str, library_file: Path | None, modifiers: Modifiers | None) -> dict:
-    """Rumoca's DAE of ``model``, recompiled with ``modifiers`` when there are any."""
-    handle = native.load(model, library_file=library_file)
-    if modifiers:
-        known = set(handle.parameters.names)
-        unknown = sorted(set(modifiers) - known)
-        if unknown:
-            raise CompileError(model, f"no parameter(s) {', '.join(unknown)} to modify", compiler="rumoca")
-        # Rumoca type-checks a recompile: an Integer parameter wants an int.
-        values = {k: int(v) if float(v).is_integer() else float(v) for k, v in modifiers.items()}
-        try:
-            handle = handle.with_params(recompile=True, **values)
-        except rumoca.RumocaError as exc:
-            raise CompileError(model, f"with {values}: {exc}", compiler="rumoca") from exc
-    return handle.to_dict("dae")
+    return frontend.dae(model, library_file=library_file, modifiers=modifiers)
 
 
 def build_fmu(
@@ -70,7 +52,7 @@ def build_fmu(
     :class:`~harness.errors.HarnessError` subclasses naming the model.
     """
     t0 = time.perf_counter()
-    exp = native.experiment_of(model, library_file=library_file)
+    exp = frontend.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
     key = cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
@@ -92,7 +74,7 @@ def build_compiled(
 ) -> CompiledInfo:
     """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu)."""
     t0 = time.perf_counter()
-    exp = native.experiment_of(model, library_file=library_file)
+    exp = frontend.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
     key = compiled_cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)

@@ -1,0 +1,179 @@
+"""MuJoCo models of the same platforms, with roller bodies, for the bench's side-by-side (``make bench``).
+
+:func:`mjcf` writes the MJCF of a platform from the parameters of one of our
+platform examples (:func:`harness.platforms.parameters_of` of its FMU): the
+same wheel positions and yaws, wheel radius, spoke length, roller angle and
+count, chassis mass, inertia and centre of mass, point load and wheel masses
+(80 % hub, 20 % rollers, as the reference forklift's 4 kg + 1 kg).  Each wheel
+is a body on a hinge driven by a velocity servo; each roller an ellipsoid body
+on a hinge about its own axis, which lies in the rim's tangent plane at the
+roller angle, as in eq. (3)-(4).  :func:`run` drives it with the wheel speeds
+that eqs. (8)/(9) give for the paper's turn-while-translate command (as our
+examples do) with MuJoCo's own contact (soft, elliptic friction cones), 2 ms
+steps, one thread, and returns the pose on the output grid and the wall time
+of the stepping alone.
+
+MuJoCo (PyPI ``mujoco``) is a bench-only dependency (``pip install .[bench]``,
+``requirements-bench.txt``); nothing else of the harness imports this module.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from harness.kinematics import turn_while_translate
+from harness.platforms import PLATFORM, PlatformSetup
+
+HUB_SHARE = 0.8  # of a wheel's mass; the rollers share the rest
+FRICTION = 0.9  # sliding friction of the rollers on the ground (our tables: FM/Fz about 0.9 to 1)
+SERVO_GAIN = 200.0  # N.m.s/rad per kg of platform mass: a stiff speed drive, as IdealSpeedDrive
+TIMESTEP = 2e-3
+
+
+@dataclass
+class MujocoRun:
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    psi: np.ndarray
+    wheel_speeds: np.ndarray  # (n_wheels, len(t))
+    body_velocity: tuple[np.ndarray, np.ndarray, np.ndarray]  # platform axes
+    seconds: float  # wall time of mj_step alone
+    steps: int
+
+
+def _p(p: Mapping[str, float], name: str, default: float | None = None) -> float:
+    key = f"{PLATFORM}.{name}"
+    if key in p:
+        return float(p[key])
+    if default is None:
+        raise KeyError(f"the platform example has no parameter {key}")
+    return default
+
+
+def _vec(p: Mapping[str, float], name: str, n: int, default: float = 0.0) -> np.ndarray:
+    return np.array([_p(p, f"{name}[{i}]", default) for i in range(1, n + 1)])
+
+
+def _fmt(v) -> str:
+    return " ".join(f"{float(x):.10g}" for x in np.ravel(v))
+
+
+def mjcf(parameters: Mapping[str, float], setup: PlatformSetup, n_rollers: int) -> str:
+    """The MJCF text of the platform of ``setup`` with ``n_rollers`` ellipsoid rollers per wheel."""
+    import mujoco
+
+    p = parameters
+    R = _p(p, "R")
+    R0 = _p(p, "wheel[1].R0", 0.75 * R)
+    b = R - R0
+    nw = setup.n_wheels
+    yaws = _vec(p, "wheelYaws", nw)
+    # The Mecanum platform binds rollerAngles to rollerAngle*mirror (eq. 7); the kiwi's are 0.
+    if f"{PLATFORM}.rollerAngles[1]" in p:
+        deltas = _vec(p, "rollerAngles", nw)
+    elif f"{PLATFORM}.mirror[1]" in p:
+        deltas = _p(p, "rollerAngle") * _vec(p, "mirror", nw)
+    else:
+        deltas = np.zeros(nw)
+    m_body, m_load, m_wheel = _p(p, "mBody"), _p(p, "mLoad", 0.0), _p(p, "mWheel")
+    r_body, r_load = _vec(p, "rBody", 3), _vec(p, "rLoad", 3)
+    inertia = np.array([[_p(p, f"IBody[{i},{j}]", 0.0) for j in (1, 2, 3)] for i in (1, 2, 3)])
+    if not inertia.any():
+        inertia = np.array([[_p(p, f"IBody[{i}, {j}]", 0.0) for j in (1, 2, 3)] for i in (1, 2, 3)])
+    # Chassis and point load as one body: mass, centre of mass and inertia about it.
+    m = m_body + m_load
+    cm = (m_body * r_body + m_load * r_load) / m
+    inertia_cm = inertia.copy()
+    for mass, r in ((m_body, r_body - cm), (m_load, r_load - cm)):
+        inertia_cm += mass * (np.dot(r, r) * np.eye(3) - np.outer(r, r))
+    full = [inertia_cm[0, 0], inertia_cm[1, 1], inertia_cm[2, 2], inertia_cm[0, 1], inertia_cm[0, 2], inertia_cm[1, 2]]
+    m_total = m + nw * m_wheel
+    kv = SERVO_GAIN * m_total / nw * R
+    hub, roller_mass = HUB_SHARE * m_wheel, (1 - HUB_SHARE) * m_wheel / n_rollers
+    wheels = []
+    for i in range(nw):
+        x, y = setup.wheel_positions[i]
+        half_yaw = yaws[i] / 2
+        rollers = []
+        for j in range(1, n_rollers + 1):
+            alpha = 2 * math.pi * j / n_rollers
+            u = np.array([math.sin(alpha), 0.0, math.cos(alpha)])
+            tangent = np.array([-math.cos(alpha), 0.0, math.sin(alpha)])
+            axis = math.cos(deltas[i]) * tangent + math.sin(deltas[i]) * np.array([0.0, 1.0, 0.0])
+            frame = np.column_stack([axis, np.cross(u, axis), u])  # x: roller axis, z: spoke
+            quat = np.zeros(4)
+            mujoco.mju_mat2Quat(quat, frame.flatten())
+            # Half length: the roller covers its sector of the rim, |beta| <= pi/n, seen in the wheel plane.
+            half = R * math.sin(math.pi / n_rollers) / max(math.cos(deltas[i]), 1e-3) * 1.05
+            j_axis = 0.4 * roller_mass * b * b
+            rollers.append(
+                f'<body pos="{_fmt(R0 * u)}" quat="{_fmt(quat)}"><joint type="hinge" axis="1 0 0" damping="1e-5"/>'
+                f'<inertial pos="0 0 0" mass="{roller_mass:.6g}" diaginertia="{j_axis:.6g} {j_axis:.6g} {j_axis:.6g}"/>'
+                f'<geom type="ellipsoid" size="{half:.6g} {b:.6g} {b:.6g}" contype="1" conaffinity="0"/></body>')
+        j_hub = 0.5 * hub * R0 * R0
+        wheels.append(
+            f'<body name="wheel{i + 1}" pos="{x:.6g} {y:.6g} 0" quat="{math.cos(half_yaw):.10g} 0 0 {math.sin(half_yaw):.10g}">'
+            f'<joint name="hub{i + 1}" type="hinge" axis="0 1 0"/>'
+            f'<inertial pos="0 0 0" mass="{hub:.6g}" diaginertia="{j_hub:.6g} {2 * j_hub:.6g} {j_hub:.6g}"/>'
+            + "".join(rollers) + "</body>")
+    actuators = "".join(f'<velocity joint="hub{i + 1}" kv="{kv:.6g}"/>' for i in range(nw))
+    return (f'<mujoco model="omniwheels_{setup.kind}">'
+            f'<option timestep="{TIMESTEP}" integrator="implicitfast" cone="elliptic"/>'
+            f'<default><geom friction="{FRICTION} 0.005 0.0001" condim="3"/></default>'
+            '<worldbody><geom name="ground" type="plane" size="100 100 0.1" contype="0" conaffinity="1"/>'
+            f'<body name="chassis" pos="0 0 {R + 0.002:.6g}"><freejoint/>'
+            f'<inertial pos="{_fmt(cm)}" mass="{m:.6g}" fullinertia="{_fmt(full)}"/>'
+            + "".join(wheels) + f"</body></worldbody><actuator>{actuators}</actuator></mujoco>")
+
+
+def run(parameters: Mapping[str, float], setup: PlatformSetup, n_rollers: int, stop_time: float,
+        interval: float) -> MujocoRun:
+    """Drive the MuJoCo platform with eqs. (8)/(9) of the turn-while-translate command; pose every ``interval``."""
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_string(mjcf(parameters, setup, n_rollers))
+    data = mujoco.MjData(model)
+    nw = setup.n_wheels
+    hubs = [model.joint(f"hub{i + 1}").qposadr[0] for i in range(nw)]
+    hub_v = [model.joint(f"hub{i + 1}").dofadr[0] for i in range(nw)]
+    vx0, vy0, om0 = (float(v[0]) for v in turn_while_translate(np.zeros(1)))
+    data.qvel[0:3] = [vx0, vy0, 0.0]  # free joint: world linear velocity, then angular (body axes)
+    data.qvel[5] = om0
+    w0 = setup.geometry.inverse(vx0, vy0, om0)[:, 0]
+    for k in range(nw):
+        data.qvel[hub_v[k]] = w0[k]
+    del hubs
+    n_out = int(round(stop_time / interval))
+    per_output = max(1, int(round(interval / model.opt.timestep)))
+    rows = np.zeros((n_out + 1, 6 + nw))
+    seconds = 0.0
+
+    def sample(k: int) -> None:
+        qw, qx, qy, qz = data.qpos[3:7]
+        psi = math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
+        c, s = math.cos(psi), math.sin(psi)
+        vwx, vwy = data.qvel[0], data.qvel[1]
+        rows[k, :6] = [data.qpos[0], data.qpos[1], psi, c * vwx + s * vwy, -s * vwx + c * vwy, data.qvel[5]]
+        rows[k, 6:] = [data.qvel[a] for a in hub_v]
+
+    sample(0)
+    steps = 0
+    for k in range(1, n_out + 1):
+        t_cmd = np.array([data.time])
+        vx, vy, om = turn_while_translate(t_cmd)
+        data.ctrl[:] = setup.geometry.inverse(vx, vy, om)[:, 0]
+        t0 = time.perf_counter()
+        mujoco.mj_step(model, data, per_output)
+        seconds += time.perf_counter() - t0
+        steps += per_output
+        sample(k)
+    t = np.arange(n_out + 1) * per_output * model.opt.timestep
+    psi = np.unwrap(rows[:, 2])
+    return MujocoRun(t, rows[:, 0] - rows[0, 0], rows[:, 1] - rows[0, 1], psi - psi[0], rows[:, 6:].T,
+                     (rows[:, 3], rows[:, 4], rows[:, 5]), seconds, steps)
