@@ -21,6 +21,7 @@ no sweep, no MuJoCo.  Speed is measured here, never asserted in the tests.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import statistics
@@ -74,8 +75,16 @@ def _tracking(result, build: routes.Build | None) -> tuple[float | None, float |
     parameters = platforms.parameters_of(build.fmu)
     if not platforms.is_platform_example(parameters):
         return None, None
+    setup = platforms.setup_of(parameters)
+    n = parameters.get(f"{platforms.PLATFORM}.nRollers")
+    if setup.n_rollers is None and n is not None and setup.kind == "mecanum":
+        # The compiled FMUs declare R0 and profileRadius as calculated parameters, so setup_of
+        # does not see the individual rollers: the finite-roller reference k(n) applies.
+        g = setup.geometry
+        setup = dataclasses.replace(setup, n_rollers=int(n), reference=MecanumGeometry(
+            g.L, g.W, g.R, g.roller_angle, finite_roller_factor(int(n))))
     try:
-        _, metrics = platforms.evaluate(result, platforms.setup_of(parameters))
+        _, metrics = platforms.evaluate(result, setup)
     except KeyError:
         return None, None
     return metrics.relative_position_error, metrics.max_heading_error_deg
@@ -207,7 +216,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("models", nargs="*", help="default: every example")
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--routes", default=",".join(BENCH_ROUTES), help="comma-separated (native, fmu, cs, openmodelica)")
-    p.add_argument("--rollers", default="3-16", help="nRollers of the sweep, e.g. 3-16 or 4,6,8 ('' for none)")
+    p.add_argument("--rollers", default="5-16",
+                   help="nRollers of the sweep, e.g. 5-16 or 6,8 ('' for none); below 5 the default roller profile "
+                        "leaves the rollers no radius at their ends (the wheel's assert says so)")
     p.add_argument("--no-mujoco", action="store_true")
     p.add_argument("--smoke", action="store_true", help="CI: one short example, cs route, no sweep, no MuJoCo")
     p.add_argument("--out", type=Path, default=OUT)
