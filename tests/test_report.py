@@ -67,12 +67,12 @@ def test_native_refusal_is_a_note_not_a_failure(demo: Path) -> None:
 
 
 def test_fmu_route_failure_fails_the_demo(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from harness import simulate
+    from harness import routes
 
-    def refuse(model: str, **_: object) -> None:
-        raise SimulationError(model, "fmu", "refused by the test")
+    def refuse(model: str, route: str = "cs", *_: object, **__: object) -> None:
+        raise SimulationError(model, route, "refused by the test")
 
-    monkeypatch.setattr(simulate, "simulate_model", refuse)
+    monkeypatch.setattr(routes, "simulate", refuse)  # the demo's FMU column runs routes.simulate(model, FMU_ROUTE)
     with pytest.raises(report.DemoFailed) as info:
         report.run_demo(tmp_path, models=[EXAMPLE])
     assert info.value.failed == [EXAMPLE]
