@@ -78,7 +78,7 @@ class AssertionInfo:
 
 @dataclass
 class ModelCode:
-    """The variable table and the C source (CasADi's functions and the ``OW_MODEL`` table)."""
+    """The variable table and the C sources (CasADi's functions and the ``OW_MODEL`` table; ow_jac apart)."""
 
     identifier: str
     variables: list[Variable]
@@ -90,6 +90,7 @@ class ModelCode:
     indicator_offset: int
     expanded: bool
     counts: dict[str, int] = field(default_factory=dict)
+    jac_source: str = ""  # ow_jac alone, a translation unit of its own
 
     def of_kind(self, *kinds: str) -> list[Variable]:
         return [v for v in self.variables if v.kind in kinds]
@@ -234,6 +235,11 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
     ts, xs, ps, ds = Sym.sym("t"), Sym.sym("x", len(x)), Sym.sym("p", len(p)), Sym.sym("d", len(flat.reinits))
     outs = sx_full(ts, xs, ps, ds)
     outs = list(outs) if isinstance(outs, (list, tuple)) else [outs]
+    # Common subexpressions: the substitutions of the sorted assignments rebuild
+    # the same subexpressions many times over (a carrier's axes once per roller
+    # and per use); merged, the derivatives of the 4x6-roller forklift shrink
+    # from 133k to 8k operations, and so do the Jacobian and the compile time.
+    outs = ca.cse(outs)
     f_xdot, f_z, f_y, f_xnew, f_dnew, f_x0 = outs
     # Parameter-only work, once: q holds what depends on p alone.
     if len(p):
@@ -250,7 +256,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
             break
         qv = ca.substitute(qv, qs, qv)
     e_xdot, e_z, e_y, e_xnew, e_dnew = extracted
-    jac = ca.jacobian(e_xdot, xs) if len(x) else Sym(0, 0)
+    jac = ca.cse(ca.jacobian(e_xdot, xs)) if len(x) else Sym(0, 0)
 
     funcs = [
         ca.Function("ow_pre", [ps], [qv]),
@@ -263,17 +269,23 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         # ow_all, which depends (structurally) on every input.
         ca.Function("ow_start", [ps], [f_x0]) if expanded else ca.Function("ow_start", [pv], [vec(x0)]),
     ]
-    cg = ca.CodeGenerator(f"{identifier}_model.c", {"with_header": False, "casadi_real": "double",
-                                                     "casadi_int": "long long int"})
-    for f in funcs:
-        cg.add(f)
+    # Two translation units that gcc compiles side by side: the Jacobian (the largest
+    # function by far) and the rest.  CasADi's helpers are static in each.
+    def unit(name: str, members: list[ca.Function]) -> str:
+        cg = ca.CodeGenerator(f"{identifier}_{name}.c", {"with_header": False, "casadi_real": "double",
+                                                        "casadi_int": "long long int"})
+        for f in members:
+            cg.add(f)
+        return cg.dump()
+
+    jac_source = unit("jac", [f for f in funcs if f.name() == "ow_jac"])
     integers = [(name, len(variables) + k) for k, name in enumerate(STATISTICS)]
     info = _model_info(flat.name, token, variables, states, assertions, residuals, n_params=len(p),
                        state_offset=state_offset, out_offset=out_offset, n_out=n_out, n_z=len(z),
                        monitors=(out_offset + monitor_slice.start, monitor_slice.stop - monitor_slice.start),
                        n_d=len(flat.reinits), n_q=int(qs.numel()), seconds_vr=seconds.vr,
                        start_time=start_time, stop_time=stop_time)
-    source = cg.dump() + "\n" + info
+    source = unit("model", [f for f in funcs if f.name() != "ow_jac"]) + "\n" + info
     counts = {
         "states": len(x),
         "event_indicators": len(z),
@@ -284,7 +296,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         "nonlinear_blocks": sum(1 for b in em.blocks if not b.linear),
     }
     return ModelCode(identifier, variables, integers, source, len(x), len(z), state_offset, indicator_offset,
-                     expanded, counts)
+                     expanded, counts, jac_source)
 
 
 def _c_string(text: str) -> str:
