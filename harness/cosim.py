@@ -3,7 +3,9 @@
 :func:`simulate_cs` instantiates a compiled FMU (:mod:`harness.fmu.compiled`)
 as a Co-Simulation slave through fmpy's low-level API, sets the parameters
 and the solver settings (``solver.tolerance``, ``solver.maxStep``), and calls
-``doStep`` once per output interval.  Event times come from the FMU's
+``doStep`` once per output interval, from a small C loop
+(:mod:`harness.fmu.driver`) that reads the outputs into one table, so that no
+Python runs between output points (from Python where no C compiler is at hand).  Event times come from the FMU's
 ``logEvents`` log category, the solver's counters from its ``solver.*``
 variables (``Result.stats``).  Any failure inside the FMU (an assertion, a
 CVODE error, invalid settings) is logged by the FMU with the model, the time
@@ -23,6 +25,8 @@ import numpy as np
 from fmpy import extract, read_model_description
 
 from harness.errors import SimulationError
+from harness.fmu import driver
+from harness.fmu.export import read_resource
 from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.result import Result
 from harness.simulate import EventLog, SolverOptions
@@ -131,7 +135,10 @@ def simulate_cs(
         extract(str(fmu), unzipdir)
         slave = _slave(md, unzipdir, log)
         try:
-            return _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events)
+            # the C loop knows no terminate(): a model that has one steps from Python
+            terminates = bool((read_resource(fmu) or {}).get("terminate_messages"))
+            return _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events,
+                        use_driver=not terminates)
         finally:
             try:
                 slave.terminate()
@@ -142,7 +149,8 @@ def simulate_cs(
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events) -> Result:
+def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events,
+         use_driver=True) -> Result:
     t0, t1 = options.start_time, options.stop_time
     interval = options.interval()
     get = slave.getFloat64 if is_fmi3 else slave.getReal
@@ -156,6 +164,9 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, 
     c_get = slave.fmi3GetFloat64 if is_fmi3 else slave.fmi2GetReal
     get_int = slave.getInt32 if is_fmi3 else slave.getInteger
     component = slave.component
+    # The C output loop reads Float64 values and knows no terminate(): a model with discrete outputs
+    # or a terminate() steps from Python.
+    use_driver = use_driver and n_real == n_out
 
     def read() -> np.ndarray:
         if n_real:
@@ -194,30 +205,38 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, 
             slave.setupExperiment(tolerance=options.tolerance, startTime=t0, stopTime=t1)
             slave.enterInitializationMode()
         slave.exitInitializationMode()
-        times.append(t)
-        rows.append(read())
         n_steps = int(np.ceil((t1 - t0) / interval - 1e-9)) if t1 > t0 else 0
-        stopped = log.terminated is not None
-        for k in range(1, n_steps + 1):
-            if stopped:
-                break
-            t_next = min(t0 + k * interval, t1)
-            try:
-                outcome, failed = slave.doStep(t, t_next - t), None
-            except Exception as error:  # noqa: BLE001 - fmpy's FMICallException
-                outcome, failed = None, error
-            if terminated_in_step(failed, outcome):
-                t_next, stopped = float(get([0])[0]), True  # the time at which it fired
-            elif failed is not None:
-                raise failed
-            t = t_next
+        table = _drive(slave, is_fmi3, t0, t1, interval, n_steps, buffer, n_out) if use_driver else None
+        if table is not None:
+            times = [min(t0 + k * interval, t1) for k in range(n_steps + 1)]
+            rows = list(table)
+            t = t1
+        else:
             times.append(t)
             rows.append(read())
+            stopped = log.terminated is not None
+            for k in range(1, n_steps + 1):
+                if stopped:
+                    break
+                t_next = min(t0 + k * interval, t1)
+                try:
+                    outcome, failed = slave.doStep(t, t_next - t), None
+                except Exception as error:  # noqa: BLE001 - fmpy's FMICallException
+                    outcome, failed = None, error
+                if terminated_in_step(failed, outcome):
+                    t_next, stopped = float(get([0])[0]), True  # the time at which it fired
+                elif failed is not None:
+                    raise failed
+                t = t_next
+                times.append(t)
+                rows.append(read())
         integration = time.perf_counter() - started
         stats = _statistics(slave, is_fmi3, variables)
         stats["integration_seconds"] = integration
     except SimulationError:
         raise
+    except _StepFailed as error:
+        raise failure(str(error), error.t) from None
     except Exception as error:  # noqa: BLE001 - fmpy raises a generic exception on an FMI error status
         raise failure(str(error), t) from None
     if events is not None:
@@ -226,6 +245,32 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, 
     notes = list(log.warnings) + ([log.terminated] if log.terminated else [])
     return Result(np.asarray(times), {n: table[:, i] for i, n in enumerate(outputs)}, model=name, route=ROUTE,
                   stats=stats, warnings=notes)
+
+
+class _StepFailed(Exception):
+    """The C output loop stopped on an error status at ``t``."""
+
+    def __init__(self, t: float) -> None:
+        super().__init__(f"doStep failed at t = {t:.9g}")
+        self.t = t
+
+
+def _drive(slave, is_fmi3: bool, t0: float, t1: float, interval: float, n_steps: int, buffer, n_out: int):
+    """The whole output loop in C (:mod:`harness.fmu.driver`): the table of outputs, or None without the driver."""
+    lib = driver.load()
+    if lib is None:
+        return None
+    table = np.zeros((n_steps + 1, n_out))
+    done = ctypes.c_long(0)
+    prefix = "fmi3" if is_fmi3 else "fmi2"
+    do_step = ctypes.cast(getattr(slave.dll, f"{prefix}DoStep"), ctypes.c_void_p)
+    get = ctypes.cast(getattr(slave.dll, f"{prefix}GetFloat64" if is_fmi3 else "fmi2GetReal"), ctypes.c_void_p)
+    run = lib.ow_drive_fmi3 if is_fmi3 else lib.ow_drive_fmi2
+    status = run(slave.component, do_step, get, t0, t1, interval, n_steps, ctypes.cast(buffer, ctypes.c_void_p),
+                 n_out, table.ctypes.data_as(ctypes.c_void_p), ctypes.byref(done))
+    if status:
+        raise _StepFailed(min(t0 + max(done.value - 1, 0) * interval, t1))
+    return table
 
 
 def _statistics(slave, is_fmi3, variables) -> dict[str, float]:
@@ -254,11 +299,11 @@ def simulate_model_cs(
     modifiers: Mapping[str, float] | None = None,
 ) -> Result:
     """Build (or reuse) the compiled FMUs of ``model`` and run one; defaults from its experiment annotation."""
-    from harness import native
+    from harness import frontend
     from harness.fmu import build_compiled
 
     try:
-        t0, t1, dt, rtol = native.experiment_of(model, library_file=library_file).resolve(
+        t0, t1, dt, rtol = frontend.experiment_of(model, library_file=library_file).resolve(
             start_time, stop_time, interval, tolerance)
     except ValueError as exc:
         raise SimulationError(model, ROUTE, str(exc)) from None

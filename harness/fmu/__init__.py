@@ -21,13 +21,9 @@ import hashlib
 import json
 import re
 import time
-from collections.abc import Mapping
 from pathlib import Path
 
-import rumoca
-
-from harness import library, native
-from harness.errors import CompileError
+from harness import frontend, library
 from harness.fmu.compiled import CompiledInfo, compiled_cache_key, export_compiled, paths_for, read_counts
 from harness.fmu.dae import translate
 from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
@@ -35,8 +31,7 @@ from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_ke
 __all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE",
            "Modifiers"]
 
-Modifiers = Mapping[str, float]
-"""Values of structural parameters (array sizes such as nRollers), fixed when the FMU is built."""
+Modifiers = frontend.Modifiers
 
 
 def _modifier_tag(modifiers: Modifiers | None) -> str:
@@ -48,20 +43,7 @@ def _modifier_tag(modifiers: Modifiers | None) -> str:
 
 
 def _dae_of(model: str, library_file: Path | None, modifiers: Modifiers | None) -> dict:
-    """Rumoca's DAE of ``model``, recompiled with ``modifiers`` when there are any."""
-    handle = native.load(model, library_file=library_file)
-    if modifiers:
-        known = set(handle.parameters.names)
-        unknown = sorted(set(modifiers) - known)
-        if unknown:
-            raise CompileError(model, f"no parameter(s) {', '.join(unknown)} to modify", compiler="rumoca")
-        # Rumoca type-checks a recompile: an Integer parameter wants an int.
-        values = {k: int(v) if float(v).is_integer() else float(v) for k, v in modifiers.items()}
-        try:
-            handle = handle.with_params(recompile=True, **values)
-        except rumoca.RumocaError as exc:
-            raise CompileError(model, f"with {values}: {exc}", compiler="rumoca") from exc
-    return handle.to_dict("dae")
+    return frontend.dae(model, library_file=library_file, modifiers=modifiers)
 
 
 def build_fmu(
@@ -80,7 +62,7 @@ def build_fmu(
     :class:`~harness.errors.HarnessError` subclasses naming the model.
     """
     t0 = time.perf_counter()
-    exp = native.experiment_of(model, library_file=library_file)
+    exp = frontend.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
     key = cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
@@ -124,7 +106,7 @@ def build_compiled(
     ``dae``: Rumoca's DAE of the model when the caller has it already.
     """
     t0 = time.perf_counter()
-    exp = native.experiment_of(model, library_file=library_file)
+    exp = frontend.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     root = Path(library_file).parent if library_file else library.LIBRARY_ROOT
     key = compiled_cache_key(model, library.source_hash(root), options) + _modifier_tag(modifiers)
