@@ -21,7 +21,7 @@ import pytest
 
 from harness import native
 from harness.cosim import simulate_model_cs
-from harness.errors import SimulationError
+from harness.errors import SimulationError, UnsupportedConstructError
 from harness.fmu import build_compiled
 from harness.result import Result
 from harness.simulate import EventLog, simulate_model
@@ -124,6 +124,29 @@ PACKAGE = """package Discrete "Discrete-time constructs, each with a closed-form
     end when;
     annotation(experiment(StopTime = 1, Interval = 0.01, Tolerance = 1e-8));
   end Terminate;
+  model BounceCounter "a ball dropped from 1 m (e = 0.5): reinit and an Integer in one when-clause"
+    parameter Real e = 0.5;
+    parameter Real g = 9.81;
+    Real h(start = 1, fixed = true);
+    Real v(start = 0, fixed = true);
+    Integer n(start = 0, fixed = true);
+  equation
+    der(h) = v;
+    der(v) = -g;
+    when h < 0 then
+      reinit(v, -e*pre(v));
+      n = pre(n) + 1;
+    end when;
+    annotation(experiment(StopTime = 1.2, Interval = 0.01, Tolerance = 1e-10));
+  end BounceCounter;
+  model InitialEquation "an initial equation of a state: refused, naming the line"
+    Real x;
+  initial equation
+    x = 2;
+  equation
+    der(x) = -x;
+    annotation(experiment(StopTime = 1));
+  end InitialEquation;
   model TerminalAssert "an assert of when terminal() is checked at the end, and fails there"
     Real x(start = 0, fixed = true);
   equation
@@ -231,6 +254,24 @@ def _concatenation(r: Result) -> list[float]:
     return []
 
 
+def _bounce_counter(r: Result) -> list[float]:
+    g, e = 9.81, 0.5
+    t1 = math.sqrt(2 / g)
+    impacts, speeds = [t1], [e * g * t1]  # the speed right after each impact
+    while impacts[-1] + 2 * speeds[-1] / g < 1.2:
+        impacts.append(impacts[-1] + 2 * speeds[-1] / g)
+        speeds.append(e * speeds[-1])
+    t = r.time
+    keep = _away(t, impacts, 1e-4)
+    k = np.searchsorted(impacts, t)  # impacts before t
+    np.testing.assert_array_equal(r["n"][keep], k[keep].astype(float))
+    since = t - np.where(k > 0, np.asarray([0.0] + impacts)[k], 0.0)
+    v0 = np.where(k > 0, np.asarray([0.0] + speeds)[k], 0.0)
+    h = np.where(k > 0, v0 * since - g / 2 * since**2, 1 - g / 2 * t**2)
+    np.testing.assert_allclose(r["h"][keep], h[keep], atol=1e-6)
+    return impacts
+
+
 @dataclass(frozen=True)
 class Case:
     model: str
@@ -248,6 +289,7 @@ CASES = [
     Case("Initial", _initial),
     Case("NoEventSwitch", _no_event),
     Case("Concatenation", _concatenation),
+    Case("BounceCounter", _bounce_counter),
 ]
 
 
@@ -311,3 +353,9 @@ def test_discrete_variables_are_typed_fmi_variables(version: str, types: dict[st
     assert {v.name: v for v in read_model_description(str(fmu_b)).modelVariables}["late"].type == "Boolean"
     with zipfile.ZipFile(fmu) as z:
         assert "modelDescription.xml" in z.namelist()
+
+
+@pytest.mark.parametrize("route", ["fmu", "cs"])
+def test_what_is_refused_is_named_with_its_line(route: str, library: Path) -> None:
+    with pytest.raises(UnsupportedConstructError, match=r"InitialEquation.*initial equations \(.*package\.mo:\d+\)"):
+        run(route, "InitialEquation", library)
