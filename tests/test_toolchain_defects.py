@@ -23,7 +23,7 @@ from harness.result import Result
 from harness.simulate import simulate_model
 
 REPO = Path(__file__).resolve().parents[1]
-PACKAGE = r"""package Defects "Models for the defects of issue 11, each with a closed form (tests/test_toolchain_defects.py)"
+PACKAGE = r"""package Defects "Models for the defects of issue 11, each with a closed form"
   model MatrixPower "A^0 is the identity, A^k the k-fold matrix product"
     parameter Real A[2, 2] = [1, 2; 3, 4];
     Real P0[2, 2] = A^0*time;

@@ -88,8 +88,8 @@ def build_fmu(
 def _as_me(info: CompiledInfo) -> BuildInfo:
     """The compiled FMI 3.0 FMU as the ME route's build (its Model Exchange interface)."""
     c = info.counts
-    return BuildInfo(info.fmu("3.0"), info.cached, float(c.get("build_seconds", info.seconds)), int(c.get("states", -1)),
-                     int(c.get("event_indicators", -1)), int(c.get("nonlinear_blocks", -1)))
+    return BuildInfo(info.fmu("3.0"), info.cached, float(c.get("build_seconds", info.seconds)),
+                     int(c.get("states", -1)), int(c.get("event_indicators", -1)), int(c.get("nonlinear_blocks", -1)))
 
 
 def build_compiled(

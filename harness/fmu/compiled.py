@@ -57,7 +57,8 @@ def runtime_hash() -> str:
     """The code generator, the packer and the C runtime: part of the compiled FMUs' cache key."""
     digest = hashlib.sha256()
     here = Path(__file__).parent
-    for path in [here / "codegen.py", here / "compiled.py", here / "sundials.py", *sorted(RUNTIME.glob("*.[ch]"))]:
+    modules = [here / name for name in ("codegen.py", "update.py", "compiled.py", "sundials.py")]
+    for path in [*modules, *sorted(RUNTIME.glob("*.[ch]"))]:
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
     digest.update(sundials.VERSION.encode())

@@ -24,7 +24,6 @@ a silently different model.
 from __future__ import annotations
 
 import itertools
-import math
 import re
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -33,10 +32,12 @@ import casadi as ca
 import numpy as np
 
 from harness.errors import UnsupportedConstructError
+from harness.fmu.builtins import Builtins
+from harness.fmu.values import Value, depends as _depends, fold as _fold, if_else as _if_else, is_num as _is_num, \
+    logic_and as _and, logic_not as _not, map_elements as _map, mx as _mx
 
 SCHEMA_VERSION = 43
 
-Value = Any  # float | int | bool | str | ca.MX | np.ndarray (dtype=object) of those
 
 
 @dataclass
@@ -230,15 +231,7 @@ _BINARY: dict[str, Callable[[Any, Any], Any]] = {
 }
 
 _RELATIONS = {"greater", "greater_equal", "less", "less_equal"}
-_INTEGER_PARTS = ("floor", "ceil", "integer", "div", "mod", "rem")
 WHILE_LIMIT = 10_000  # iterations of a while-loop in a function that the translation unrolls
-
-_UNARY_MATH: dict[str, Callable[[Any], Any]] = {
-    "sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "asin": ca.asin, "acos": ca.acos,
-    "atan": ca.atan, "sinh": ca.sinh, "cosh": ca.cosh, "tanh": ca.tanh, "exp": ca.exp,
-    "log": ca.log, "log10": ca.log10, "sqrt": ca.sqrt,
-}
-
 
 # A time is an instant of sample(start, interval) when (time - start)/interval is this close to an integer.
 SAMPLE_TOLERANCE = 1e-9
@@ -248,71 +241,7 @@ SAMPLE_TOLERANCE = 1e-9
 _SLOT_OPEN, _SLOT_CLOSE = "\x02", "\x03"
 
 
-def _is_num(v: Value) -> bool:
-    return isinstance(v, (int, float, bool, np.integer, np.floating, np.bool_))
-
-
-def _fold(f: Callable[..., Any], *args: Value) -> Value:
-    """Apply ``f`` numerically when every argument is a number, else symbolically."""
-    if all(_is_num(a) for a in args):
-        return f(*[float(a) for a in args])
-    return f(*[a if not _is_num(a) else float(a) for a in args])
-
-
-def _map(f: Callable[..., Any], *args: Value) -> Value:
-    """Elementwise application with scalar broadcast over object arrays."""
-    if not any(isinstance(a, np.ndarray) for a in args):
-        return f(*args)
-    shape = np.broadcast_shapes(*[a.shape for a in args if isinstance(a, np.ndarray)])
-    spread = [np.broadcast_to(a, shape) if isinstance(a, np.ndarray) else a for a in args]
-    out = np.empty(shape, dtype=object)
-    for idx in np.ndindex(shape):
-        out[idx] = f(*[a[idx] if isinstance(a, np.ndarray) else a for a in spread])
-    return out
-
-
-def _mx(v: Value) -> ca.MX:
-    if isinstance(v, ca.MX):
-        return v
-    if isinstance(v, (bool, np.bool_)):
-        return ca.MX(1.0 if v else 0.0)
-    return ca.MX(float(v))
-
-
-def _if_else(c: Value, a: Value, b: Value) -> Value:
-    if _is_num(c):
-        return a if bool(c) else b
-    return _map(lambda x, y: ca.if_else(c, _mx(x), _mx(y)), a, b)
-
-
-def _modelica_string(v: Value) -> str:
-    """String(v) of a constant: Booleans as true/false, Integers without a point, Reals with 6 digits."""
-    if isinstance(v, (bool, np.bool_)):
-        return "true" if v else "false"
-    if isinstance(v, (int, np.integer)):
-        return str(int(v))
-    return f"{float(v):g}"
-
-
-def _and(a: Value, b: Value) -> Value:
-    if _is_num(a) and _is_num(b):
-        return bool(a) and bool(b)
-    if _is_num(a):
-        return b if bool(a) else False
-    if _is_num(b):
-        return a if bool(b) else False
-    return ca.logic_and(_mx(a), _mx(b))
-
-
-def _not(a: Value) -> Value:
-    return (not bool(a)) if _is_num(a) else ca.logic_not(_mx(a))
-
-
-def _depends(v: Value) -> bool:
-    return isinstance(v, ca.MX) and not v.is_constant()
-
-
-class _Translator:
+class _Translator(Builtins):
     """Evaluates the node pool of one model."""
 
     def __init__(self, dae: dict[str, Any], model: str) -> None:
@@ -724,28 +653,6 @@ class _Translator:
             return f"{_SLOT_OPEN}{len(slots) - 1}{_SLOT_CLOSE}"
         raise self.unsupported(f"expression node kind '{kind}'")
 
-    def formatted(self, value: Value, body: dict[str, Any], env: dict[str, Any]) -> str:
-        """String(v, significantDigits=, minimumLength=, leftJustified=) or String(v, format=) of a constant."""
-        def option(key: str) -> Value:
-            node = body.get(key)
-            return None if node is None else self.eval(node, env, True)
-
-        fmt, digits = option("format"), option("significant_digits")
-        if isinstance(fmt, str):
-            try:
-                text = ("%" + fmt) % float(value)
-            except (TypeError, ValueError):
-                raise self.unsupported(f"String(x, format = \"{fmt}\") (not a C format of one number)") from None
-        elif digits is not None and not isinstance(value, (bool, np.bool_, int, np.integer)):
-            text = f"{float(value):.{int(digits)}g}"
-        else:
-            text = _modelica_string(value)
-        width = option("minimum_length")
-        if width is not None and len(text) < int(width):
-            left = option("left_justified")
-            text = text.ljust(int(width)) if left is None or bool(left) else text.rjust(int(width))
-        return text
-
     def conditional(self, ops: list[int], env: dict[str, Any], no_event: bool) -> Value:
         """``if c1 then v1 elseif c2 then v2 else v3``: (c1, v1, c2, v2, ..., else).
 
@@ -915,27 +822,6 @@ class _Translator:
     def _bad(self, op: str) -> Value:
         raise self.unsupported(f"binary operator '{op}'")
 
-    def matrix_power(self, a: np.ndarray, n: Value) -> Value:
-        """``A^n`` of a square matrix: the identity for n = 0, else the n-fold matrix product (not elementwise)."""
-        if a.ndim != 2 or a.shape[0] != a.shape[1]:
-            raise self.unsupported(f"'^' of an array of shape {a.shape} (only a square matrix has a power; "
-                                   "use '.^' for elementwise powers)")
-        if isinstance(n, np.ndarray) or not _is_num(n) or float(n) != int(n) or int(n) < 0:
-            raise self.unsupported(f"matrix power A^{n} (the exponent must be a constant non-negative Integer)")
-        size = a.shape[0]
-        result: np.ndarray = np.array([[1.0 if r == c else 0.0 for c in range(size)] for r in range(size)],
-                                      dtype=object)
-        for _ in range(int(n)):
-            result = self.matmul(result, a)
-        return result
-
-    def matmul(self, a: np.ndarray, b: np.ndarray) -> Value:
-        if a.ndim == 1 and b.ndim == 1:
-            terms = [_fold(lambda p, q: p * q, x, y) for x, y in zip(a, b)]
-            return sum(terms[1:], terms[0]) if terms else 0.0
-        out = np.dot(a, b)  # object arrays: uses the elements' * and +
-        return out
-
     def add_crossing(self, x: Value, y: Value, origin: str) -> None:
         expr = _fold(lambda p, q: p - q, x, y)
         if not _depends(expr):
@@ -950,159 +836,6 @@ class _Translator:
             return
         self.crossing_keys.add(key)
         self.flat.zero_crossings.append(ZeroCrossing(_mx(expr), origin))
-
-    def builtin(self, name: str, args: list[Value], no_event: bool, env: dict[str, Any]) -> Value:
-        events = not no_event and not env.get("__in_function__")
-        if name in _UNARY_MATH:
-            return _map(lambda x: _fold(_UNARY_MATH[name], x), args[0])
-        if name == "atan2":
-            return _map(lambda y, x: _fold(ca.atan2, y, x), args[0], args[1])
-        if name in ("no_event", "no_event_"):
-            return args[0]
-        if name == "smooth":
-            return args[1]
-        if name == "abs":
-            if events:
-                _map(lambda x: self.add_crossing(x, 0.0, "abs"), args[0])
-            return _map(lambda x: abs(x) if _is_num(x) else ca.fabs(x), args[0])
-        if name == "sign":
-            if events:
-                _map(lambda x: self.add_crossing(x, 0.0, "sign"), args[0])
-            return _map(lambda x: float(np.sign(x)) if _is_num(x) else ca.sign(x), args[0])
-        if name in _INTEGER_PARTS:
-            return self.integer_part(name, args, events)
-        if name == "outer_product":
-            a, b = (np.asarray(v, dtype=object).reshape(-1) for v in args)
-            return np.array([[_fold(lambda p, q: p * q, x, y) for y in b] for x in a], dtype=object)
-        if name == "diagonal":
-            v = np.asarray(args[0], dtype=object).reshape(-1)
-            return np.array([[v[r] if r == c else 0.0 for c in range(len(v))] for r in range(len(v))], dtype=object)
-        if name == "linspace":
-            x1, x2, n = args
-            if not _is_num(n) or int(n) < 2:
-                raise self.unsupported(f"linspace(x1, x2, n) with n = {n} (n must be a constant >= 2)")
-            k = int(n)
-            return np.array([_fold(lambda a, b: a + (b - a) * j / (k - 1), x1, x2) for j in range(k)], dtype=object)
-        if name == "skew":
-            x = np.asarray(args[0], dtype=object).reshape(-1)
-            return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]], dtype=object)
-        if name == "symmetric":
-            a = np.asarray(args[0], dtype=object)
-            return np.array([[a[min(r, c), max(r, c)] for c in range(a.shape[1])] for r in range(a.shape[0])],
-                            dtype=object)
-        if name == "ndims":
-            return int(np.asarray(args[0], dtype=object).ndim)
-        if name in ("integer_of_enumeration", "Integer", "enum_to_integer"):
-            return args[0]
-        if name in ("min", "max"):
-            pick = (ca.fmin if name == "min" else ca.fmax)
-            pynum = (min if name == "min" else max)
-            if len(args) == 1:
-                items = list(np.asarray(args[0], dtype=object).flat)
-            else:
-                items = args
-            result = items[0]
-            for it in items[1:]:
-                if events:
-                    _map(lambda p, q: self.add_crossing(p, q, name), result, it)
-                result = _map(lambda p, q: pynum(p, q) if _is_num(p) and _is_num(q) else pick(_mx(p), _mx(q)),
-                              result, it)
-            return result
-        if name == "sum":
-            items = list(np.asarray(args[0], dtype=object).flat)
-            return sum(items[1:], items[0]) if items else 0.0
-        if name == "product":
-            items = list(np.asarray(args[0], dtype=object).flat)
-            out: Value = 1.0
-            for it in items:
-                out = _fold(lambda p, q: p * q, out, it)
-            return out
-        if name == "size":
-            arr = np.asarray(args[0], dtype=object)
-            return int(arr.shape[int(args[1]) - 1]) if len(args) > 1 else np.array(arr.shape, dtype=object)
-        if name == "transpose":
-            return np.asarray(args[0], dtype=object).T.copy()
-        if name == "cross":
-            a, b = args
-            return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]],
-                            dtype=object)
-        if name in ("zeros", "ones", "fill"):
-            if name == "fill":
-                value, dims = args[0], args[1:]
-            else:
-                value, dims = (0.0 if name == "zeros" else 1.0), args
-            arr = np.empty(tuple(int(d) for d in dims), dtype=object)
-            arr.fill(value)
-            return arr
-        if name == "identity":
-            n = int(args[0])
-            return np.array([[1.0 if r == c else 0.0 for c in range(n)] for r in range(n)], dtype=object)
-        if name in ("vector", "scalar"):
-            arr = np.asarray(args[0], dtype=object)
-            return arr.reshape(-1).copy() if name == "vector" else arr.flat[0]
-        if name in ("string", "String"):
-            # Only assert messages use String(); a symbolic value is shown by name.
-            v = args[0]
-            return _modelica_string(v) if _is_num(v) else v if isinstance(v, str) else f"<{v}>"
-        if name.startswith("promoted_cat") or name == "cat":
-            return self.concatenate(name, args)
-        if name == "homotopy":
-            return args[0]
-        if name == "der":
-            raise self.unsupported("der() of an expression (only der of a variable is supported)")
-        raise self.unsupported(f"built-in function '{name}'")
-
-    def integer_part(self, name: str, args: list[Value], events: bool) -> Value:
-        """floor, ceil, integer, div, mod, rem: discontinuous, so outside noEvent they are events.
-
-        The event indicator ``sin(pi*u)`` changes sign wherever the quotient
-        ``u`` crosses an integer, i.e. wherever the value jumps.
-        """
-        if name in ("div", "mod", "rem"):
-            x, y = args
-            u = _map(lambda p, q: _fold(lambda a, b: a / b, p, q), x, y)
-        else:
-            x, y, u = args[0], None, args[0]
-        if events:
-            _map(lambda v: None if _is_num(v) else self.add_crossing(ca.sin(np.pi * _mx(v)), 0.0, name), u)
-
-        def part(v: Value) -> Value:
-            if _is_num(v):
-                f = float(v)
-                return float(math.ceil(f) if name == "ceil" else math.trunc(f) if name in ("div", "rem")
-                             else math.floor(f))
-            if name == "ceil":
-                return ca.ceil(v)
-            if name in ("div", "rem"):
-                return ca.if_else(v >= 0, ca.floor(v), ca.ceil(v))
-            return ca.floor(v)
-
-        whole = _map(part, u)
-        if name in ("floor", "ceil", "integer", "div"):
-            return whole
-        return _map(lambda p, q, w: _fold(lambda a, b, c: a - c * b, p, q, w), x, y, whole)
-
-    def concatenate(self, name: str, args: list[Value]) -> Value:
-        """``cat(k, a, b, ...)`` and the matrix constructor ``[a, b; c, d]``.
-
-        Rumoca spells them ``promoted_cat<k>``: every operand is promoted to
-        at least ``k`` dimensions by trailing singleton dimensions (a vector
-        becomes a column, a scalar a 1x1 matrix), then they are joined along
-        dimension ``k``.
-        """
-        if name == "cat":
-            dim, operands = int(args[0]), args[1:]
-        else:
-            dim, operands = int(name[len("promoted_cat"):]), args
-        arrays = [np.asarray(a, dtype=object) if isinstance(a, np.ndarray) else np.array(a, dtype=object)
-                  for a in operands]
-        ndim = max([dim] + [a.ndim for a in arrays])
-        arrays = [a.reshape(a.shape + (1,) * (ndim - a.ndim)) for a in arrays]
-        try:
-            return np.concatenate(arrays, axis=dim - 1)
-        except ValueError as error:
-            raise self.unsupported(f"concatenation along dimension {dim} of arrays of shapes "
-                                   f"{[a.shape for a in arrays]} ({error})") from None
 
     def index(self, base: Value, subs: list[dict[str, Any]], env: dict[str, Any], no_event: bool) -> Value:
         if not isinstance(base, np.ndarray):

@@ -92,7 +92,7 @@ def _versions() -> str:
 
 
 # The modules that shape the ME FMU; the compiled FMUs add their own to their key.
-_EXPORTER_MODULES = ("__init__.py", "dae.py", "causalize.py", "export.py")
+_EXPORTER_MODULES = ("__init__.py", "dae.py", "values.py", "builtins.py", "hybrid.py", "causalize.py", "export.py")
 
 
 def _exporter_hash() -> str:

@@ -26,7 +26,8 @@ from typing import TYPE_CHECKING, Any
 import casadi as ca
 import numpy as np
 
-from harness.fmu.dae import Branch, Terminate, Trigger, WhenAtom, _is_num, _mx
+from harness.fmu.dae import Branch, Terminate, Trigger, WhenAtom
+from harness.fmu.values import is_num as _is_num, mx as _mx
 
 if TYPE_CHECKING:
     from harness.fmu.dae import _Translator
