@@ -149,9 +149,10 @@ def _load(path: Path) -> list[dict]:
 
 
 def report(rows: list[dict], title: str = "") -> str:
-    """Pass counts per chapter: valid tests passed, invalid tests rejected, crashes."""
+    """Pass counts per chapter: valid tests passed, invalid tests rejected, crashes (the last run of each test)."""
+    latest = {(r["case"]["name"], r["route"]): r for r in rows}
     by: dict[str, Counter] = defaultdict(Counter)
-    for r in rows:
+    for r in latest.values():
         chapter = r["case"]["name"].split(".")[1]
         c = by[chapter]
         kind = "valid" if r["case"]["should_pass"] else "invalid"

@@ -288,3 +288,19 @@ def test_a_partial_model_is_not_simulated(tmp_path: Path) -> None:
                                        encoding="utf-8")
     with pytest.raises(CompileError, match=r"PM\.Base is declared partial"):
         native.load("PM.Base", library_file=folder / "package.mo")
+
+
+@pytest.mark.parametrize("source, pattern", [
+    ("Real v(stateSelect = StateSelect.always) = if time < 0.5 then 1 else 2;", r"v is declared stateSelect"),
+    ("Real x(stateSelect = StateSelect.never);\n  equation\n    der(x) = time;", r"x: declared stateSelect = "
+     r"StateSelect\.never"),
+])
+def test_state_select_that_cannot_hold_is_an_error(source: str, pattern: str, tmp_path: Path) -> None:
+    """Rumoca accepts these; the exporter does not (Modelica 3.4, 4.8.7.1)."""
+    from harness.fmu import build_fmu
+
+    folder = tmp_path / "S"
+    folder.mkdir()
+    (folder / "package.mo").write_text(f"package S\n  model M\n    {source}\n  end M;\nend S;\n", encoding="utf-8")
+    with pytest.raises(CompileError, match=pattern):
+        build_fmu("S.M", library_file=folder / "package.mo", cache_dir=tmp_path / "cache")

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 
-from harness.errors import UnsupportedConstructError
+from harness.errors import CompileError, UnsupportedConstructError
 from harness.fmu.dae import FlatModel, Scalar
 
 NEWTON_TOLERANCE = 1e-12
@@ -43,6 +43,8 @@ NEWTON_TOLERANCE = 1e-12
 # the compiled route can expand to scalar code (a casadi.solve node cannot be).
 CRAMER_MAX = 3
 NEWTON_ITERATIONS = 50
+# Which state a constraint eliminates first: StateSelect.never before avoid, default, prefer, always.
+_KEEP = {"Never": 0, "Avoid": 1, "Default": 2, "Prefer": 3, "Always": 4}
 
 
 @dataclass
@@ -255,7 +257,7 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
         for i, st in enumerate(states):
             coef = ca.jacobian(eq, st.symbol)
             if not ca.symvar(coef) and float(ca.evalf(coef)) != 0.0:
-                candidates.append((st.fixed, -i, st, float(ca.evalf(coef))))
+                candidates.append(((_KEEP.get(st.state_select, 2), st.fixed), -i, st, float(ca.evalf(coef))))
         if not candidates:
             raise UnsupportedConstructError(
                 model, f"{origin} is a constraint between states that is nonlinear in each of them (a DAE of "
@@ -469,6 +471,15 @@ def _reduce_index(flat: FlatModel, aliases: dict[str, ca.MX]) -> None:
             return
 
 
+def _check_state_select(flat: FlatModel) -> None:
+    """A state declared StateSelect.never that stays a state (its der() is needed) is an error of the model."""
+    never = [s.name for s in flat.of_role("state") if s.state_select == "Never"]
+    if never:
+        raise CompileError(flat.name, f"{', '.join(never)}: declared stateSelect = StateSelect.never, but the "
+                           "equations need it as a state (its der() is used and no constraint determines it; "
+                           "Modelica 3.4, section 4.8.7.1)", compiler="harness")
+
+
 def causalize(flat: FlatModel) -> ExplicitModel:
     aliases = eliminate_alias_algebraics(flat)
     aliases.update(eliminate_alias_states(flat, aliases))
@@ -482,6 +493,7 @@ def causalize(flat: FlatModel) -> ExplicitModel:
             raise problem from None
         if _singularity(flat) is not None:
             raise problem
+    _check_state_select(flat)
     states, unknown_names, unknown_syms = _unknowns(flat)
     if not unknown_syms:
         return ExplicitModel(flat, states, [], aliases)

@@ -31,7 +31,7 @@ from typing import Any, Callable
 import casadi as ca
 import numpy as np
 
-from harness.errors import UnsupportedConstructError
+from harness.errors import CompileError, UnsupportedConstructError
 from harness.fmu.builtins import Builtins
 from harness.fmu.values import Value, depends as _depends, fold as _fold, if_else as _if_else, is_num as _is_num, \
     logic_and as _and, logic_not as _not, map_elements as _map, mx as _mx
@@ -53,6 +53,7 @@ class Scalar:
     unit: str | None = None
     description: str | None = None
     is_output: bool = False
+    state_select: str = "Default"  # Never, Avoid, Default, Prefer, Always (Modelica's StateSelect)
 
 
 @dataclass
@@ -407,7 +408,12 @@ class _Translator(Builtins):
                                 unit=attrs.get("unit") if isinstance(attrs.get("unit"), str) else None,
                                 description=attrs.get("description"),
                                 is_output=attrs.get("causality") == "output" or role == "output",
-                                fixed=bool(attrs.get("fixed")) and all(bool(f) for f in attrs["fixed"]))
+                                fixed=bool(attrs.get("fixed")) and all(bool(f) for f in attrs["fixed"]),
+                                state_select=str(attrs.get("state_select") or "Default"))
+                if role != "state" and scalar.state_select == "Always":
+                    raise CompileError(model=self.model, compiler="harness", diagnostics=(
+                        f"{ename} is declared stateSelect = StateSelect.always, but nothing differentiates it, so it "
+                        f"cannot be a state (Modelica 3.4, section 4.8.7.1; {self.declared_at(var)})"))
                 self.flat.scalars[ename] = scalar
                 if role == "state":
                     self.flat.derivatives[ename] = ca.MX.sym(f"der({ename})")
