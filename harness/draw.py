@@ -32,6 +32,9 @@ from harness.mo_index import LibraryIndex
 __all__ = ["Drawer", "Placed", "Scene", "draw", "write"]
 
 
+_SUBSCRIPT = re.compile(r"\[[^\]]*\]")
+
+
 @dataclass(frozen=True)
 class Placed:
     """A graphic item and the map from its layer's coordinates to the drawn layer's."""
@@ -243,7 +246,9 @@ class Drawer:
                 except AnnotationError as exc:
                     raise AnnotationError(f"{self._where(owner, conn.offset)}: Line of connect: {exc}") from None
                 if ln is not None:
-                    scene.items.append(Placed(ln, ln.transform, "", "connection", None, (conn.a, conn.b)))
+                    # An array of components has one placement: the ends name it without subscripts.
+                    ends = (_SUBSCRIPT.sub("", conn.a), _SUBSCRIPT.sub("", conn.b))
+                    scene.items.append(Placed(ln, ln.transform, "", "connection", None, ends))
         return scene
 
 

@@ -13,13 +13,14 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from harness import library, native
+from harness import frontend, library
 from harness.errors import HarnessError
 from harness.platforms import PlatformSetup, evaluate, setup_of
 
 __all__ = ["EXAMPLES_PACKAGE", "is_platform_example_model", "platform_details", "platform_table", "run_platform"]
 
 EXAMPLES_PACKAGE = "OmniWheels.Examples"
+# The report's key and file name of the FMU column (whatever route report.FMU_ROUTE runs it on).
 ROUTE = "fmu"
 
 
@@ -29,13 +30,14 @@ def is_platform_example_model(model: str) -> bool:
 
 
 def run_platform(model: str, out_dir: Path, tolerance: float | None):
-    """Build, simulate, evaluate and plot one platform example; returns its ModelReport."""
+    """Build, simulate (the demo's FMU route), evaluate and plot one platform example; returns its ModelReport."""
+    from harness import routes
     from harness.platform_plots import plot_trajectory, plot_wheel_speeds
-    from harness.report import ModelReport, _build
-    from harness.simulate import EventLog, simulate_model
+    from harness.report import FMU_ROUTE, ModelReport, _build
+    from harness.simulate import EventLog
 
     rep = ModelReport(model, kind="platform")
-    exp = native.experiment_of(model)
+    exp = frontend.experiment_of(model)
     rep.model_time = exp.stop_time - exp.start_time
     info = _build(rep)
     if info is None:
@@ -43,10 +45,10 @@ def run_platform(model: str, out_dir: Path, tolerance: float | None):
     events = EventLog()
     try:
         t = time.perf_counter()
-        result = simulate_model(model, tolerance=tolerance, events=events)
+        result = routes.simulate(model, FMU_ROUTE, routes.Options(tolerance=tolerance), events=events)
         rep.sim_seconds[ROUTE] = time.perf_counter() - t
     except HarnessError as exc:
-        rep.failures.append(f"{ROUTE}: {exc}")
+        rep.failures.append(f"{FMU_ROUTE}: {exc}")
         return rep
     rep.results[ROUTE] = result
     rep.events = len(events.times)
@@ -80,7 +82,8 @@ def platform_table(reports: list, tolerance: float | None) -> list[str]:
     lines = [
         "## Platforms",
         "",
-        "Each example drives a platform (FMU route, tolerance of its experiment annotation unless set). The "
+        "Each example drives a platform (the demo's FMU route: the compiled FMU, CVODE inside; the "
+        "tolerance of its experiment annotation unless set). The "
         "reference integrates the body velocity that the kinematic equations give for the commanded wheel "
         "speeds: eq. (8) or (9), and for individual-roller Mecanum wheels eq. (8) with k(n)*tan(delta) "
         "(DESIGN.md). Position error: largest distance of the platform centre from the reference, also as a "

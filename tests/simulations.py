@@ -1,7 +1,10 @@
 """One simulation per model and settings for the whole test session, shared by the test modules.
 
 The platform tests and the regression tests read the same examples; this
-cache keeps ``make test`` from simulating them twice.
+cache keeps ``make test`` from simulating them twice.  They run on the
+compiled route (CVODE inside the FMU): the ME route's Python loop would take
+minutes on the individual-roller platforms, and tests/test_cs_route.py checks
+that both routes agree.
 """
 
 from __future__ import annotations
@@ -9,8 +12,10 @@ from __future__ import annotations
 import functools
 from collections.abc import Mapping
 
+from harness import routes
 from harness.result import Result
-from harness.simulate import simulate_model
+
+ROUTE = "cs"
 
 
 def _frozen(values: Mapping[str, float] | None) -> tuple:
@@ -19,10 +24,11 @@ def _frozen(values: Mapping[str, float] | None) -> tuple:
 
 @functools.lru_cache(maxsize=None)
 def _run(model: str, params: tuple, modifiers: tuple, stop_time: float | None) -> Result:
-    return simulate_model(model, params=dict(params) or None, modifiers=dict(modifiers) or None, stop_time=stop_time)
+    options = routes.Options(stop_time=stop_time, params=dict(params), modifiers=dict(modifiers))
+    return routes.simulate(model, ROUTE, options)
 
 
 def run(model: str, params: Mapping[str, float] | None = None, modifiers: Mapping[str, float] | None = None,
         stop_time: float | None = None) -> Result:
-    """The FMU-route result of ``model`` as its experiment says (with the given changes), simulated once."""
+    """The result of ``model`` as its experiment says (with the given changes), simulated once per session."""
     return _run(model, _frozen(params), _frozen(modifiers), stop_time)

@@ -18,9 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness import library
+from harness import library, routes
 from harness.errors import CompileError, SimulationError
-from harness.fmu import build_fmu
 from harness.kinematics import finite_roller_factor, turn_while_translate
 from harness.mo_scan import mask
 from harness.platforms import PLATFORM, evaluate, parameters_of, setup_of, wheel_signals
@@ -50,7 +49,8 @@ def run(model: str, params: dict | None = None, modifiers: dict | None = None, s
 
 @functools.lru_cache(maxsize=None)
 def _setup(model: str, modifiers: tuple = ()):
-    return setup_of(build_fmu(EX + model, modifiers=dict(modifiers) or None).fmu)
+    build = routes.prepare(EX + model, simulations.ROUTE, routes.Options(modifiers=dict(modifiers)))
+    return setup_of(build.fmu)
 
 
 def setup(model: str, modifiers: dict | None = None):
@@ -201,7 +201,7 @@ def test_wheel_loads_at_rest(case: str) -> None:
     model, params = STATICS[case]
     r = run(model, params | {"command.vx0": 0.0}, stop_time=3.0)
     s = setup(model)
-    p = parameters_of(build_fmu(EX + model).fmu) | params
+    p = parameters_of(routes.prepare(EX + model, simulations.ROUTE).fmu) | params
     total, com = _centre_of_mass(p, s.wheel_positions)
     loads = np.array([r.final(f"{PLATFORM}.Fz[{i}]") for i in range(1, s.n_wheels + 1)])
     assert loads.sum() == pytest.approx(total * G, rel=0.005)
@@ -242,7 +242,8 @@ def test_one_wheel_lifts_off_and_the_platform_rests_on_three() -> None:
     at_rest = run("MecanumOffCentreLoad", params | {"command.vx0": 0.0}, stop_time=3.0)
     loads = np.array([at_rest.final(f"{PLATFORM}.Fz[{i}]") for i in range(1, 5)])
     s = setup("MecanumOffCentreLoad")
-    total, com = _centre_of_mass(parameters_of(build_fmu(EX + "MecanumOffCentreLoad").fmu) | params, s.wheel_positions)
+    total, com = _centre_of_mass(parameters_of(routes.prepare(EX + "MecanumOffCentreLoad", simulations.ROUTE).fmu)
+                                 | params, s.wheel_positions)
     assert loads[3] == 0.0
     np.testing.assert_allclose(loads[:3], expected_wheel_loads(total, com, s.wheel_positions[:3]), rtol=0.02)
 

@@ -28,7 +28,7 @@ equation
   connect(platform.omega, odometry.w) annotation (Line(points={{62,0},{68,0}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=5, Interval=0.01, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=5, Interval=0.01, Tolerance=1e-8),
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Text(extent={{-86,-14},{-54,-24}}, textColor={0,0,0}, textString="w0 = {5, 5, 5, -5}"),
       Text(extent={{-40,60},{0,52}}, textColor={0,0,0}, textString="least squares of the command"),

@@ -13,7 +13,7 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=5, Interval=0.01, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=5, Interval=0.01, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 The forklift with a load of 150 kg at (0.35, 0.25, 0.4) m from the platform

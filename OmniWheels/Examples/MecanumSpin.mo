@@ -12,7 +12,7 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 The reference forklift (<a href=\"modelica://OmniWheels.Platforms.MecanumPlatform\">MecanumPlatform</a>) from rest, with

@@ -1,0 +1,105 @@
+"""Regression runs against the reference results (issue 9): every example within its tube, and a change caught.
+
+A reference result is a guard against unintended change, not a proof: these
+tests only check that the guard works (it passes on the library as it is, and
+fails, naming the signal and the time, when an example's parameter moves by
+5%) and that a missing or broken reference is a clear error.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from harness import cli, regress
+from harness.errors import HarnessError
+
+import simulations
+
+EXAMPLES = regress.default_models()
+RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
+
+
+def test_every_example_has_a_reference() -> None:
+    assert len(EXAMPLES) >= 25
+    for model in EXAMPLES:
+        reference, signals = regress.load_reference(model)
+        assert len(signals) >= 2 and all(s in reference for s in signals)
+
+
+@pytest.mark.parametrize("model", EXAMPLES, ids=[m.rsplit(".", 2)[-2] + "." + m.rsplit(".", 1)[-1] for m in EXAMPLES])
+def test_example_stays_within_its_reference_tube(model: str, tmp_path: Path) -> None:
+    outcome = regress.check(model, simulations.run(model), plot_dir=tmp_path)
+    assert outcome.ok, "\n".join(outcome.failures)
+
+
+@pytest.mark.parametrize("parameter", ["speed", "spin"])
+def test_a_five_percent_change_fails_naming_the_signal_and_the_time(parameter: str, tmp_path: Path) -> None:
+    value = {"speed": 1.0, "spin": 10.0}[parameter] * 1.05
+    outcome = regress.check(RIG, simulations.run(RIG, {parameter: value}), plot_dir=tmp_path)
+    assert not outcome.ok
+    failure = outcome.failures[0]
+    signal = failure.split(":", 1)[0]
+    assert signal in outcome.signals
+    assert "outside the tube" in failure and "worst at t=" in failure
+    assert outcome.plots and all(p.is_file() for p in outcome.plots)  # a picture of each failing signal
+
+
+@pytest.fixture
+def copied_reference(tmp_path: Path) -> Path:
+    """The reference folder of the rig, copied under tmp_path/ReferenceResults."""
+    root = tmp_path / "ReferenceResults"
+    source = regress.reference_dir(RIG)
+    shutil.copytree(source, regress.reference_dir(RIG, root))
+    return root
+
+
+def test_missing_reference_is_a_clear_error(tmp_path: Path) -> None:
+    with pytest.raises(regress.ReferenceError) as info:
+        regress.check(RIG, simulations.run(RIG), root=tmp_path)
+    assert "has no reference result" in str(info.value)
+    assert "regress --update" in str(info.value)
+
+
+@pytest.mark.parametrize("damage, message", [
+    ("listing", "malformed comparisonSignals.txt"),
+    ("column", "no column(s) wheel.fFw"),
+    ("number", "malformed data row"),
+])
+def test_malformed_reference_is_a_clear_error(copied_reference: Path, damage: str, message: str) -> None:
+    folder = regress.reference_dir(RIG, copied_reference)
+    csv = folder / "SingleRollerWheelOnRig.csv"
+    if damage == "listing":
+        (folder / "comparisonSignals.txt").write_text("wheel.fFw\ntime\n", encoding="utf-8")
+    elif damage == "column":
+        lines = csv.read_text(encoding="utf-8").splitlines()
+        lines[0] = lines[0].replace('"wheel.fFw"', '"wheel.fFwRenamed"')
+        csv.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    else:
+        lines = csv.read_text(encoding="utf-8").splitlines()
+        lines[5] = lines[5].replace(",", ",x", 1)
+        csv.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    with pytest.raises(regress.ReferenceError) as info:
+        regress.load_reference(RIG, copied_reference)
+    assert message in str(info.value)
+    assert isinstance(info.value, HarnessError)
+
+
+def test_update_says_what_moved(copied_reference: Path) -> None:
+    def simulate_faster(model: str, tolerance: float):
+        return simulations.run(model, {"speed": 1.05})
+
+    csv, changes = regress.update(RIG, simulate_faster, root=copied_reference)
+    assert csv.is_file()
+    worst = max(changes, key=lambda c: c.relative)
+    assert worst.relative > regress.TUBE_TOL  # the 5% faster carrier moved a signal out of the old tube
+    reference, signals = regress.load_reference(RIG, copied_reference)
+    assert regress.check(RIG, simulations.run(RIG, {"speed": 1.05}), root=copied_reference).ok
+
+
+def test_cli_regress_reports_each_model(capsys) -> None:
+    assert cli.main(["regress", RIG]) == 0
+    out = capsys.readouterr().out
+    assert RIG in out and "ok" in out and "1 of 1 models within their reference's tube" in out
