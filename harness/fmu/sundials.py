@@ -91,6 +91,7 @@ def _fetch(root: Path) -> None:
             raise SundialsUnavailableError(f"apt-get download {PACKAGE} reported success but left no .deb file")
         staging = root.with_name(root.name + ".partial")
         shutil.rmtree(staging, ignore_errors=True)
+        staging.parent.mkdir(parents=True, exist_ok=True)  # a fresh clone has no build/ yet
         unpack = _run(["dpkg", "-x", str(debs[0]), str(staging)], work)
         if unpack.returncode != 0:
             raise SundialsUnavailableError(f"dpkg -x {debs[0].name} failed: {unpack.stderr.strip()[-800:]}")
