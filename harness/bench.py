@@ -21,7 +21,6 @@ no sweep, no MuJoCo.  Speed is measured here, never asserted in the tests.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import math
 import statistics
@@ -75,14 +74,7 @@ def _tracking(result, build: routes.Build | None) -> tuple[float | None, float |
     parameters = platforms.parameters_of(build.fmu)
     if not platforms.is_platform_example(parameters):
         return None, None
-    setup = platforms.setup_of(parameters)
-    n = parameters.get(f"{platforms.PLATFORM}.nRollers")
-    if setup.n_rollers is None and n is not None and setup.kind == "mecanum":
-        # The compiled FMUs declare R0 and profileRadius as calculated parameters, so setup_of
-        # does not see the individual rollers: the finite-roller reference k(n) applies.
-        g = setup.geometry
-        setup = dataclasses.replace(setup, n_rollers=int(n), reference=MecanumGeometry(
-            g.L, g.W, g.R, g.roller_angle, finite_roller_factor(int(n))))
+    setup = platforms.setup_of(build.fmu)
     try:
         _, metrics = platforms.evaluate(result, setup)
     except KeyError:
