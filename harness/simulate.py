@@ -386,10 +386,6 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
             row = np.concatenate([row, np.asarray(get_int(int_vrs) if int_vrs else [], dtype=float),
                                   np.asarray(instance.getBoolean(bool_vrs) if bool_vrs else [], dtype=float)])
         rows.append(row)
-        if not np.all(np.isfinite(row)):
-            raise SimulationError(name, "fmu", f"not finite at t = {t:.9g}: "
-                                  f"{', '.join(_not_finite(real_names, row))} (an invalid argument of sqrt, log, "
-                                  "asin, ..., a division by zero, or an unstable solution)")
         flags = values[n_out:n_out + n_mon]
         if n_mon and np.any(flags > 0.5):
             failed = []
@@ -405,6 +401,11 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
             if failed:
                 # every assertion that fails at this instant, not just the first
                 raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
+        # after the assertions: a failed one (a zero mass, say) is the cause of what is not finite
+        if not np.all(np.isfinite(row)):
+            raise SimulationError(name, "fmu", f"not finite at t = {t:.9g}: "
+                                  f"{', '.join(_not_finite(real_names, row))} (an invalid argument of sqrt, log, "
+                                  "asin, ..., a division by zero, or an unstable solution)")
         if residuals:
             res = np.abs(values[n_out + n_mon:])
             k = int(np.argmax(res))
