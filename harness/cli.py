@@ -59,6 +59,7 @@ def cmd_build(args: argparse.Namespace) -> int:
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from harness import routes
+    from harness.fmu import file_stem
 
     options = routes.Options(stop_time=args.stop_time, tolerance=args.tolerance, max_step=args.max_step,
                              params=_params(args.param), fmi_version=args.fmi_version, library_file=args.library)
@@ -68,7 +69,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     seconds = time.perf_counter() - t0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{args.model}.{args.route}.csv"
+    path = out / f"{file_stem(args.model)}.{args.route}.csv"
     result.to_csv(path)
     for warning in result.warnings:
         print(f"{args.model}: {warning}", file=sys.stderr)

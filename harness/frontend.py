@@ -15,14 +15,18 @@ and the route interface (:mod:`harness.routes`) all come through here.
 from __future__ import annotations
 
 import difflib
+import re
+import signal
+import subprocess
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 
 import rumoca
 
 from harness import library
-from harness.errors import CompileError, UnknownModelError
-from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, scan_source
+from harness.errors import CompileError, HarnessError, UnknownModelError
+from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, read_source, scan_source
 
 __all__ = ["dae", "experiment_of", "load", "parameter_values"]
 
@@ -46,16 +50,19 @@ def _find(model: str, library_file: Path | None) -> ModelicaClass | None:
     if library_file is None:
         return library.get_class(model)
     library_file = Path(library_file)
+    skipped: list[LibraryScanError] = []
     try:
         if library_file.name == "package.mo":
-            classes = library.find_classes(library_file.parent)
+            classes = library.find_classes(library_file.parent, skipped=skipped)
         else:
-            classes = scan_source(library_file.read_text(encoding="utf-8"), library_file)
+            classes = scan_source(read_source(library_file), library_file)
     except (LibraryScanError, ValueError, OSError):
         return None
     by_name = {c.name: c for c in classes}
     if model in by_name:
         return by_name[model]
+    if skipped:
+        return None  # it may be in a file the scanner could not read: Rumoca will say
     suggestions = difflib.get_close_matches(model, list(by_name), n=3, cutoff=0.6)
     raise UnknownModelError(model, suggestions, where=str(library_file))
 
@@ -70,7 +77,36 @@ def _diagnostics(exc: Exception, library_file: Path, model: str) -> str:
     located = [str(d).strip() for d in diags if getattr(d, "level", "") == "error"][:5]
     if located:
         text += "\n\nLocated diagnostics:\n" + "\n\n".join(located)
+    elif not re.search(r"\.mo:\d+", text):
+        mentions = _mentions(text, model, library_file)
+        if mentions:
+            text += ("\n\n(Rumoca gives no position; where the model first mentions what it names: "
+                     + "; ".join(mentions) + ")")
+    if "\ufeff" in text:
+        text += ("\n(a file starts with a UTF-8 byte-order mark, which rumoca 0.10.2 does not accept; "
+                 "OpenModelica and Dymola do: save the file without it)")
     return text
+
+
+def _mentions(text: str, model: str, library_file: Path) -> list[str]:
+    """``name: file:line`` of the first whole-word use, in the model's own class, of the names a message quotes."""
+    try:
+        cls = _find(model, None if Path(library_file).resolve() == library.LIBRARY_FILE.resolve() else library_file)
+    except HarnessError:
+        return []
+    if cls is None:
+        return []
+    names = []
+    for name in re.findall(r"[`'](\w+)[`']", text):
+        if name not in names and name not in model.split("."):
+            names.append(name)
+    source = read_source(cls.path)
+    out = []
+    for name in names[:3]:
+        m = re.search(rf"(?<![\w.]){re.escape(name)}\b", cls.body)
+        if m:
+            out.append(f"{name}: {cls.path}:{source.count(chr(10), 0, cls.offset + m.start()) + 1}")
+    return out
 
 
 def load(model: str, *, library_file: Path | None = None) -> rumoca.Model:
@@ -80,18 +116,73 @@ def load(model: str, *, library_file: Path | None = None) -> rumoca.Model:
     are cached until a source file changes. Raises UnknownModelError or
     CompileError.
     """
-    _find(model, library_file)
+    cls = _find(model, library_file)
+    if cls is not None and cls.partial:
+        raise CompileError(model, f"{model} is declared partial ({cls.path}): a partial class is incomplete and "
+                           "cannot be simulated (Modelica 3.4, section 4.4.2); extend it in a model of its own",
+                           compiler="harness")
     path = Path(library_file or library.LIBRARY_FILE).resolve()
     key = (str(path), model, _source_key(path))
     cached = _models.get(key)
     if cached is not None:
         return cached
+    risky = _crash_risk(path)
+    if risky:
+        probe_load(path, model, risky)
     try:
         handle = rumoca.Session().load(str(path), model=model)
     except rumoca.RumocaError as exc:
         raise CompileError(model, _diagnostics(exc, path, model), compiler="rumoca") from exc
     _models[key] = handle
     return handle
+
+
+def _crash_risk(path: Path) -> str:
+    """Where the sources a Session reads hold a construct rumoca 0.10.2 is known to crash on ('' if none).
+
+    ``model extends B`` (a class-extends) makes its compiler die with a
+    segmentation fault, which would end the harness without a word.
+    """
+    try:
+        classes = (library.find_classes(path.parent, skipped=[]) if path.name == "package.mo"
+                   else scan_source(read_source(path), path))
+    except (LibraryScanError, ValueError, OSError):
+        return ""
+    for cls in classes:
+        if cls.extends_class:
+            line = read_source(cls.path).count("\n", 0, cls.offset) + 1
+            return f"the class-extends 'extends {cls.short_name}' at {cls.path}:{line}"
+    return ""
+
+
+PROBE_TIMEOUT = 300.0
+
+
+def probe_load(path: Path, model: str, risk: str) -> None:
+    """Compile ``model`` once in a child process; if the compiler crashes there, raise CompileError.
+
+    Rumoca's crash is a signal to the whole process, which no Python
+    handler survives, so the risky compile runs first where a crash costs
+    only the child (about the time of one load, and only for sources that
+    hold a risky construct, see :func:`_crash_risk`).  A compile error in
+    the child is left to the in-process load, which reports it as usual.
+    """
+    script = ("import sys, rumoca\n"
+              "try:\n    rumoca.Session().load(sys.argv[1], model=sys.argv[2])\n"
+              "except rumoca.RumocaError:\n    pass\n")
+    try:
+        proc = subprocess.run([sys.executable, "-c", script, str(path), model], capture_output=True, text=True,
+                              timeout=PROBE_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        raise CompileError(model, f"Rumoca did not finish compiling the model within {PROBE_TIMEOUT:g} s "
+                           f"(the sources hold {risk})", compiler="rumoca") from None
+    if proc.returncode < 0:
+        try:
+            name = signal.Signals(-proc.returncode).name
+        except ValueError:
+            name = f"signal {-proc.returncode}"
+        raise CompileError(model, f"the compiler crashed ({name}) while compiling the model: rumoca 0.10.2 fails "
+                           f"on {risk}; OpenModelica or Dymola compile such models", compiler="rumoca")
 
 
 def experiment_of(model: str, *, library_file: Path | None = None) -> Experiment:

@@ -84,11 +84,26 @@ def simulate(
     except (ValueError, RuntimeError) as exc:
         raise SimulationError(model, ROUTE, f"{type(exc).__name__}: {exc}") from exc
     time = r.time
+    notes: list[str] = []
     if len(time) == 0 or not math.isclose(float(time[-1]), t1, rel_tol=1e-9, abs_tol=1e-9 * max(1.0, abs(t1))):
         end = f"{float(time[-1]):g}" if len(time) else "the start"
-        detail = f"stopped at t={end} instead of {t1:g}"
-        if r.termination:
-            detail += f" ({r.termination})"
-        raise SimulationError(model, ROUTE, detail)
-    return Result(time, {name: r[name] for name in r.names}, model=model, route=ROUTE)
+        if len(time) and r.termination and _has_terminate(handle):
+            # terminate() ends a simulation successfully (Modelica 3.4, section 8.3.8)
+            notes.append(f"terminate() at t = {end}: {r.termination}")
+        else:
+            detail = f"stopped at t={end} instead of {t1:g}"
+            if r.termination:
+                detail += f" ({r.termination})"
+            raise SimulationError(model, ROUTE, detail)
+    return Result(time, {name: r[name] for name in r.names}, model=model, route=ROUTE, warnings=notes)
+
+
+def _has_terminate(handle: rumoca.Model) -> bool:
+    """Whether the model holds a terminate() (Rumoca reports its message as the termination reason)."""
+    try:
+        actions = handle.to_dict("dae")["storage"].get("event_actions", [])
+    except Exception:  # noqa: BLE001 - without the DAE the early stop stays an error
+        return False
+    return any("terminate" in (a.get("kind") or {}) for a in actions)
+
 
