@@ -51,6 +51,9 @@ def run_platform(model: str, out_dir: Path, tolerance: float | None):
         rep.failures.append(f"{FMU_ROUTE}: {exc}")
         return rep
     rep.results[ROUTE] = result
+    integration = result.stats.get("integration_seconds")
+    if integration:
+        rep.integration_seconds = float(integration)
     rep.events = len(events.times)
     result.to_csv(out_dir / "results" / f"{model}.{ROUTE}.csv")
     rep.notes += [f"warning: {w}" for w in result.warnings]
@@ -88,17 +91,20 @@ def platform_table(reports: list, tolerance: float | None) -> list[str]:
         "speeds: eq. (8) or (9), and for individual-roller Mecanum wheels eq. (8) with k(n)*tan(delta) "
         "(DESIGN.md). Position error: largest distance of the platform centre from the reference, also as a "
         "share of the path length; heading error: largest difference of the yaw; slip: RMS of the wheel "
-        "speeds against the kinematic equations of the motion the platform made. Targets (issue 7): "
+        "speeds against the kinematic equations of the motion the platform made. Wall: the whole simulate "
+        "call (loading the FMU included); RTF: model time over the integration alone, as `harness simulate` "
+        "prints it (`make bench` has medians of repeated runs). Targets (issue 7): "
         "single-roller wheels < 1% and < 1 deg, individual-roller wheels < 1.5% and < 1.5 deg.",
         "",
-        "| example | platform | wheels | reference | states | events | build s | sim s | RTF "
+        "| example | platform | wheels | reference | states | events | build s | wall s | RTF "
         "| path m | position error | heading deg | slip rad/s | status |",
         "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in reports:
         m, s = r.metrics, r.setup
         sim = r.sim_seconds.get(ROUTE)
-        rtf = f"{r.model_time / sim:.1f}" if sim and r.model_time else "-"
+        spent = r.integration_seconds or sim
+        rtf = f"{r.model_time / spent:.0f}" if spent and r.model_time else "-"
         if m is not None and s is not None:
             relative = f" ({100 * m.relative_position_error:.2f}%)" if m.path_length > 0.1 else " (spin)"
             cells = (f"{s.kind} | {s.wheel_model} | {_reference_name(s)}", f"{m.path_length:.2f}",

@@ -119,6 +119,7 @@ class ModelReport:
     diagram: Path | None = None
     # platform examples (harness.platform_report)
     events: int | None = None
+    integration_seconds: float | None = None  # the solver loop alone (its stats), where the route reports it
     setup: PlatformSetup | None = None
     metrics: TrackingMetrics | None = None
     figures: list[Path] = field(default_factory=list)
