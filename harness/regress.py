@@ -51,7 +51,12 @@ class ReferenceError(HarnessError):
 
 @dataclass
 class SignalChange:
-    """The largest difference of one signal against its reference, relative to the reference's range."""
+    """The largest difference of one signal against its reference, relative to the reference's range.
+
+    Taken at the output points both share (event instants left out), so that it
+    measures the values, not an event found a microsecond apart; the pass/fail
+    check is the tube of ``compare``, which allows for that.
+    """
 
     signal: str
     max_abs: float
@@ -130,17 +135,49 @@ def load_reference(model: str, root: Path | None = None) -> tuple[Result, list[s
     return reference, names[1:]
 
 
+def _output_points(time: np.ndarray) -> np.ndarray:
+    """Mask of the samples that are output points, not the two samples of an event instant."""
+    same = np.diff(time) == 0
+    event = np.zeros(len(time), dtype=bool)
+    event[1:] |= same
+    event[:-1] |= same
+    return ~event
+
+
+def _common_points(result: Result, reference: Result) -> tuple[np.ndarray, np.ndarray] | None:
+    """Indices of the output points both results share (same times), event instants left out.
+
+    At an event instant a signal jumps; an event located 1e-7 s later in one run
+    would compare the value before the jump with the value after it.  None if the
+    two have no common output grid (another interval), where interpolation must do.
+    """
+    t, t_ref = np.asarray(result.time, dtype=float), np.asarray(reference.time, dtype=float)
+    keep, keep_ref = np.flatnonzero(_output_points(t)), np.flatnonzero(_output_points(t_ref))
+    if not len(keep) or not len(keep_ref):
+        return None
+    j = np.clip(np.searchsorted(t[keep], t_ref[keep_ref]), 0, len(keep) - 1)
+    match = np.abs(t[keep][j] - t_ref[keep_ref]) <= 1e-9 * np.maximum(1.0, np.abs(t_ref[keep_ref]))
+    if match.sum() < 0.9 * len(keep_ref):
+        return None
+    return keep[j[match]], keep_ref[match]
+
+
 def _changes(result: Result, reference: Result, signals: Sequence[str]) -> list[SignalChange]:
+    common = _common_points(result, reference)
     out = []
     for name in signals:
         if name not in result:
             continue
-        y_ref = reference[name]
-        y = np.interp(reference.time, result.time, result[name])
+        if common is not None:
+            y, y_ref, t_ref = (np.asarray(result[name])[common[0]], np.asarray(reference[name])[common[1]],
+                               np.asarray(reference.time)[common[1]])
+        else:
+            y_ref, t_ref = np.asarray(reference[name]), np.asarray(reference.time)
+            y = np.interp(t_ref, result.time, result[name])
         diff = np.abs(y - y_ref)
         i = int(np.argmax(diff))
-        scale = max(float(np.ptp(y_ref)), 0.001)
-        out.append(SignalChange(name, float(diff[i]), float(diff[i]) / scale, float(reference.time[i])))
+        scale = max(float(np.ptp(reference[name])), 0.001)
+        out.append(SignalChange(name, float(diff[i]), float(diff[i]) / scale, float(t_ref[i])))
     return out
 
 

@@ -11,10 +11,12 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from harness import cli, regress
 from harness.errors import HarnessError
+from harness.result import Result
 
 import simulations
 
@@ -103,3 +105,20 @@ def test_cli_regress_reports_each_model(capsys) -> None:
     assert cli.main(["regress", RIG]) == 0
     out = capsys.readouterr().out
     assert RIG in out and "ok" in out and "1 of 1 models within their reference's tube" in out
+
+
+def _step_response(event_time: float, scale: float = 1.0) -> Result:
+    """A unit step at event_time on a 10 ms grid, the event instant sampled twice (as the FMU routes write it)."""
+    grid = np.round(np.arange(0.0, 1.0 + 1e-12, 0.01), 12)
+    before, after = grid[grid < event_time], grid[grid > event_time]
+    time = np.concatenate([before, [event_time, event_time], after])
+    value = scale * np.concatenate([np.zeros(len(before)), [0.0, 1.0], np.ones(len(after))])
+    return Result(time, {"y": value})
+
+
+def test_an_event_a_microsecond_apart_is_no_difference_but_a_changed_value_is() -> None:
+    reference = _step_response(0.4321)
+    moved = regress._changes(_step_response(0.4321 + 1e-6), reference, ["y"])[0]
+    assert moved.relative < 1e-12  # interpolating across the jump would have said 100% of the range
+    scaled = regress._changes(_step_response(0.4321, scale=1.05), reference, ["y"])[0]
+    assert scaled.relative == pytest.approx(0.05) and scaled.at_time > 0.4321
