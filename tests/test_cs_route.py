@@ -17,12 +17,14 @@ from harness.cosim import simulate_model_cs
 from harness.result import compare
 from harness.simulate import EventLog, simulate_model
 
-# The individual-roller platforms (69-160 states) are compared on the cs route only once their compiled
-# build is fast: today its analytic Jacobian alone is 500k lines of C, minutes of gcc each (issue 8).
-# Their physics is checked on the ME route in tests/test_platforms.py.
-NOT_YET = {"OmniWheels.Examples.MecanumZigzagRollers", "OmniWheels.Examples.KiwiZigzagRollers",
-           "OmniWheels.Examples.MecanumStrafeRollers"}
-EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name and c.name not in NOT_YET]
+# The individual-roller platforms (69-88 states) are compared over their first roller hand-overs
+# only: at the comparison's tolerance the ME route (fmpy's loop, Python in every right-hand side)
+# takes about 25 s per 0.1 s of them. Their whole runs are checked against the kinematics on the
+# cs route in tests/test_platforms.py.
+ROLLER_WINDOWS = {"OmniWheels.Examples.MecanumZigzagRollers": 0.3,  # 6 hand-overs
+                  "OmniWheels.Examples.KiwiZigzagRollers": 0.3,  # 5
+                  "OmniWheels.Examples.MecanumStrafeRollers": 0.6}  # 5, after the start of the ramp
+EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name and c.name not in ROLLER_WINDOWS]
 TUBE = 1e-4
 # The value tube is floored at 1e-3 of each signal's magnitude (times TUBE): a wheel load
 # constant to 1e-7 N of 147 N is otherwise held to 1e-7 N, below the solvers' noise.
@@ -39,11 +41,10 @@ def test_examples_are_found() -> None:
     assert len(EXAMPLES) >= 10
 
 
-@pytest.mark.parametrize("model", EXAMPLES, ids=lambda m: m.rsplit(".", 2)[-2] + "." + m.rsplit(".", 1)[-1])
-def test_cs_route_matches_the_me_route(model: str) -> None:
+def _assert_routes_agree(model: str, stop_time: float | None = None) -> None:
     me_events, cs_events = EventLog(), EventLog()
-    me = simulate_model(model, tolerance=TOLERANCE, events=me_events)
-    cs = simulate_model_cs(model, tolerance=TOLERANCE, events=cs_events)
+    me = simulate_model(model, tolerance=TOLERANCE, events=me_events, stop_time=stop_time)
+    cs = simulate_model_cs(model, tolerance=TOLERANCE, events=cs_events, stop_time=stop_time)
     # Calculated parameters are declared as such in the compiled FMUs (CasADi's FMU calls them outputs):
     # every signal of the cs route must be on the ME route.
     assert set(cs.names) <= set(me.names), sorted(set(cs.names) - set(me.names))[:10]
@@ -51,6 +52,20 @@ def test_cs_route_matches_the_me_route(model: str) -> None:
     assert not failures, f"{model}: cs and ME routes differ:\n" + "\n".join(failures[:10])
     assert len(cs_events.times) == len(me_events.times), (cs_events.times, me_events.times)
     np.testing.assert_allclose(cs_events.times, me_events.times, atol=EVENT_TIME, rtol=0)
+
+
+def _short(model: str) -> str:
+    return model.rsplit(".", 2)[-2] + "." + model.rsplit(".", 1)[-1]
+
+
+@pytest.mark.parametrize("model", EXAMPLES, ids=_short)
+def test_cs_route_matches_the_me_route(model: str) -> None:
+    _assert_routes_agree(model)
+
+
+@pytest.mark.parametrize("model", sorted(ROLLER_WINDOWS), ids=_short)
+def test_cs_route_matches_the_me_route_over_the_first_roller_hand_overs(model: str) -> None:
+    _assert_routes_agree(model, ROLLER_WINDOWS[model])
 
 
 def test_fmi2_and_fmi3_cs_fmus_give_the_same_result() -> None:
