@@ -20,6 +20,7 @@ from matplotlib.patches import Polygon  # noqa: E402
 
 from harness.kinematics import Pose  # noqa: E402
 from harness.platforms import PLATFORM, PlatformSetup, wheel_signals  # noqa: E402
+from harness.plots import save_figure  # noqa: E402
 from harness.result import Result  # noqa: E402
 
 __all__ = ["plot_trajectory", "plot_wheel_speeds"]
@@ -47,6 +48,7 @@ def _wheel_outline(setup: PlatformSetup, i: int) -> np.ndarray:
         yaw = angle - np.pi / 2
     box = np.array([[radius, half_width], [-radius, half_width], [-radius, -half_width], [radius, -half_width]])
     return setup.wheel_positions[i] + _rotate(box, yaw)
+
 
 
 def plot_trajectory(result: Result, setup: PlatformSetup, reference: Pose, path: Path, title: str = "") -> Path:
@@ -78,11 +80,7 @@ def plot_trajectory(result: Result, setup: PlatformSetup, reference: Pose, path:
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     ax.set_title(title or f"{result.model}: trajectory ({setup.kind}, {setup.wheel_model} wheels)", fontsize=9)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=110)
 
 
 def plot_wheel_speeds(result: Result, setup: PlatformSetup, path: Path, title: str = "") -> Path:
@@ -100,8 +98,4 @@ def plot_wheel_speeds(result: Result, setup: PlatformSetup, path: Path, title: s
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8, ncol=2)
     ax.set_title(title or f"{result.model}: wheel speed commands", fontsize=9)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=110)

@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 
 from harness.result import Result  # noqa: E402
 
-__all__ = ["Reference", "plot_signals"]
+__all__ = ["Reference", "plot_signals", "save_figure"]
 
 Reference = Mapping[str, np.ndarray] | Callable[[np.ndarray], Mapping[str, np.ndarray]]
 """Either sampled values with a ``"time"`` entry (a Result qualifies), or a
@@ -35,6 +35,15 @@ _ERROR_FLOOR = 1e-17
 _ROUND_OFF = 1e-10
 
 _ROUTE_STYLES = {"native": ("tab:blue", "-"), "fmu": ("tab:orange", "--"), "openmodelica": ("tab:green", "-.")}
+
+
+def save_figure(fig, path: Path, dpi: int = 100) -> Path:
+    """Lay out, write (creating the folder) and close a figure; returns its path."""
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
 
 
 def _label(result: Result, index: int) -> str:
@@ -110,7 +119,6 @@ def plot_signals(
     if not signals:
         raise ValueError("plot_signals: no signals to plot")
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     rows = len(signals)
     with_errors = reference is not None or len(results) > 1
     cols = 2 if with_errors else 1
@@ -164,7 +172,4 @@ def plot_signals(
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(title or base.model or "results")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)

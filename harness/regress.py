@@ -183,9 +183,8 @@ def _changes(result: Result, reference: Result, signals: Sequence[str]) -> list[
 
 def _plot_failures(result: Result, reference: Result, failing: Sequence[str], out_dir: Path) -> list[Path]:
     """One picture per failing signal: the reference, its value tube, and the result."""
-    import matplotlib
+    from harness.plots import save_figure  # first: it chooses the Agg backend
 
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     paths = []
@@ -200,12 +199,7 @@ def _plot_failures(result: Result, reference: Result, failing: Sequence[str], ou
         ax.set_ylabel(name)
         ax.legend(fontsize=8)
         ax.set_title(f"{result.model}: {name} outside its tube", fontsize=9)
-        fig.tight_layout()
-        path = out_dir / f"{result.model}.{name}.regress.png"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        paths.append(path)
+        paths.append(save_figure(fig, out_dir / f"{result.model}.{name}.regress.png"))
     return paths
 
 

@@ -242,6 +242,17 @@ SAMPLE_TOLERANCE = 1e-9
 _SLOT_OPEN, _SLOT_CLOSE = "\x02", "\x03"
 
 
+def _array_of(items: list) -> np.ndarray:
+    """The elements of an array constructor or comprehension as one array: stacked where they are
+    arrays themselves, else an object array (the elements may be CasADi expressions)."""
+    if items and isinstance(items[0], np.ndarray):
+        return np.stack(items)
+    arr = np.empty(len(items), dtype=object)
+    for k, it in enumerate(items):
+        arr[k] = it
+    return arr
+
+
 class _Translator(Builtins):
     """Evaluates the node pool of one model."""
 
@@ -625,12 +636,7 @@ class _Translator(Builtins):
         if kind == "array":
             ops = self.operand_list(i, body["operand_count"])
             items = [self.eval(o, env, no_event) for o in ops]
-            if items and isinstance(items[0], np.ndarray):
-                return np.stack(items)
-            arr = np.empty(len(items), dtype=object)
-            for k, it in enumerate(items):
-                arr[k] = it
-            return arr
+            return _array_of(items)
         if kind == "range":
             start = self.eval(body["start_expression"], env, no_event)
             stop = self.eval(body["stop_expression"], env, no_event)
@@ -711,12 +717,7 @@ class _Translator(Builtins):
             step = b.get("step", 1)
             items = [build(level - 1, {**bound, (domain, b["id"]): v})
                      for v in range(b["lower"], b["upper"] + (1 if step > 0 else -1), step)]
-            if items and isinstance(items[0], np.ndarray):
-                return np.stack(items)
-            arr = np.empty(len(items), dtype=object)
-            for k, it in enumerate(items):
-                arr[k] = it
-            return arr
+            return _array_of(items)
 
         return build(len(binders) - 1, dict(env.get("__binders__", {})))
 
