@@ -113,7 +113,7 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
         jobs = [subprocess.Popen(["gcc", *MODEL_CFLAGS, *includes, "-c", f"{unit}.c", "-o", f"{unit}.o"], cwd=work,
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
                 for unit in ("jac", "model")]
-        for src in ("ow_core", "ow_sparse", "ow_fmi2", "ow_fmi3"):
+        for src in ("ow_core", "ow_sparse", "ow_kernels", "ow_fmi2", "ow_fmi3"):
             _run(["gcc", *RUNTIME_CFLAGS, *includes, "-c", str(RUNTIME / f"{src}.c"), "-o", f"{src}.o"], work)
         for unit, job in zip(("jac", "model"), jobs):
             output, _ = job.communicate()
@@ -126,7 +126,7 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
             # --exclude-libs keeps CVODE's symbols out of the dynamic table, so they cannot clash
             # with another SUNDIALS in the importing process (fmpy loads its own); -z defs makes
             # a missing symbol a link error instead of a load-time failure.
-            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o", "ow_core.o", "ow_sparse.o", f"ow_fmi{version[0]}.o",
+            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o", "ow_core.o", "ow_sparse.o", "ow_kernels.o", f"ow_fmi{version[0]}.o",
                   str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic", "-Wl,-z,defs",
                   "-static-libgcc"], work)
             binaries[version] = so

@@ -23,6 +23,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "ow_kernels.h"
 #include "ow_sparse.h"
 
 #define M OW_MODEL
@@ -120,6 +121,7 @@ ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, 
     ow_int a = 0, r = 0, i = 0, w = 0;
     work_size(ow_pre_work, &a, &r, &i, &w);
     work_size(ow_ode_work, &a, &r, &i, &w);
+    work_size(ow_ind_work, &a, &r, &i, &w);
     work_size(ow_jac_work, &a, &r, &i, &w);
     work_size(ow_out_work, &a, &r, &i, &w);
     work_size(ow_check_work, &a, &r, &i, &w);
@@ -518,16 +520,26 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
     return finite_all(out, nx) ? 0 : 1;
 }
 
+/* The event indicators: from the cache where the right-hand side was just
+ * evaluated at (t, y), else from ow_ind alone (CVODE checks the roots at the
+ * corrected state of each step, which no right-hand side has seen). */
 static int roots(realtype t, N_Vector y, realtype* g, void* data) {
     ow_instance* inst = data;
+    int nx = M.n_states;
+    const double* x = nx ? NV_DATA_S(y) : NULL;
     inst->stats[OW_STAT_ROOT_EVALS]++;
-    if (M.n_states == 0) {
-        if (evaluate_ode(inst, t, NULL) != 0) return -1;
-    } else if (evaluate_ode(inst, t, NV_DATA_S(y)) != 0) {
-        return -1;
+    if (inst->cache_valid && t == inst->cache_t && (nx == 0 || memcmp(x, inst->cache_x, sizeof(double) * nx) == 0)) {
+        memcpy(g, inst->z, sizeof(double) * M.n_event_indicators);
+        return 0;
     }
-    memcpy(g, inst->z, sizeof(double) * M.n_event_indicators);
-    return 0;
+    double t0 = now_seconds();
+    inst->arg[0] = &t;
+    inst->arg[1] = x;
+    inst->arg[2] = inst->q;
+    inst->res[0] = g;
+    int flag = ow_ind(inst->arg, inst->res, inst->iw, inst->w, 0);
+    inst->seconds_ode += now_seconds() - t0;
+    return flag ? -1 : 0;
 }
 
 static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data, N_Vector t1, N_Vector t2,
@@ -667,6 +679,8 @@ static ow_status start_solver(ow_instance* inst) {
     inst->abstol = N_VNew_Serial(nx, ctx);
     inst->cvode = CVodeCreate(CV_BDF, ctx);
     if (!inst->y || !inst->abstol || !inst->cvode) return ow_fail(inst, "%s: out of memory for CVODE", M.model_name);
+    ow_use_vector_kernels((N_Vector)inst->y);
+    ow_use_vector_kernels((N_Vector)inst->abstol);
     load_y(inst);
     /* Absolute tolerance = relative tolerance x nominal (1), as fmpy's CVode loop has it. */
     N_VConst(inst->tolerance, (N_Vector)inst->abstol);
@@ -681,6 +695,7 @@ static ow_status start_solver(ow_instance* inst) {
         if (plan) {
             inst->sparse = 1;
             inst->matrix = SUNSparseMatrix(nx, nx, inst->sparse_nnz, CSC_MAT, ctx);
+            if (inst->matrix) ow_use_sparse_kernels((SUNMatrix)inst->matrix);
             inst->linsol = ow_sparse_solver(ctx, plan);
         } else {
             inst->matrix = SUNDenseMatrix(nx, nx, ctx);

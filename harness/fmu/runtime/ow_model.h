@@ -21,6 +21,7 @@ typedef long long int ow_int;
 
 OW_DECLARE(ow_pre)    /* (p) -> q: purely parametric subexpressions */
 OW_DECLARE(ow_ode)    /* (t, x, q) -> (xdot, z) */
+OW_DECLARE(ow_ind)    /* (t, x, q) -> z alone (the root function at a point no right-hand side has seen) */
 OW_DECLARE(ow_jac)    /* (t, x, q) -> dxdot/dx, sparse (CasADi's compressed column format) */
 OW_DECLARE(ow_out)    /* (t, x, q) -> y */
 OW_DECLARE(ow_check)  /* (t, x, q) -> the assertion and residual monitors, a contiguous part of y */
