@@ -700,6 +700,7 @@ static ow_status start_solver(ow_instance* inst) {
         } else {
             inst->matrix = SUNDenseMatrix(nx, nx, ctx);
             inst->linsol = SUNLinSol_Dense((N_Vector)inst->y, (SUNMatrix)inst->matrix, ctx);
+            if (inst->matrix && inst->linsol) ow_use_dense_kernels((SUNLinearSolver)inst->linsol, (SUNMatrix)inst->matrix);
         }
         flag = (inst->matrix && inst->linsol) ? CVodeSetLinearSolver(inst->cvode, inst->linsol, inst->matrix) : -1;
     }

@@ -5,6 +5,8 @@
 #include <string.h>
 
 #include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 /* ------------------------------------------------------------- vectors */
@@ -258,4 +260,120 @@ void ow_use_sparse_kernels(SUNMatrix A) {
     A->ops->zero = matrix_zero;
     A->ops->copy = matrix_copy;
     A->ops->scaleaddi = matrix_scale_add_identity;
+}
+
+/* ------------------------------------------- dense matrices and their LU */
+
+/* SUNDIALS' dense LU (SUNDlsMat_denseGETRF/GETRS: column-major, partial
+ * pivoting), the same operations in the same order, compiled here. */
+static sunindextype dense_getrf(realtype** a, sunindextype n, sunindextype* p) {
+    for (sunindextype k = 0; k < n; k++) {
+        realtype* col_k = a[k];
+        sunindextype l = k;
+        for (sunindextype i = k + 1; i < n; i++)
+            if (fabs(col_k[i]) > fabs(col_k[l])) l = i;
+        p[k] = l;
+        if (col_k[l] == 0.0) return k + 1;
+        if (l != k) {
+            for (sunindextype i = 0; i < n; i++) {
+                realtype tmp = a[i][l];
+                a[i][l] = a[i][k];
+                a[i][k] = tmp;
+            }
+        }
+        realtype mult = 1.0 / col_k[k];
+        for (sunindextype i = k + 1; i < n; i++) col_k[i] *= mult;
+        for (sunindextype j = k + 1; j < n; j++) {
+            realtype* col_j = a[j];
+            realtype a_kj = col_j[k];
+            if (a_kj != 0.0)
+                for (sunindextype i = k + 1; i < n; i++) col_j[i] -= a_kj * col_k[i];
+        }
+    }
+    return 0;
+}
+
+static void dense_getrs(realtype** a, sunindextype n, const sunindextype* p, realtype* b) {
+    for (sunindextype k = 0; k < n; k++) {
+        sunindextype pk = p[k];
+        if (pk != k) {
+            realtype tmp = b[k];
+            b[k] = b[pk];
+            b[pk] = tmp;
+        }
+    }
+    for (sunindextype k = 0; k < n - 1; k++) {
+        const realtype* col_k = a[k];
+        realtype bk = b[k];
+        for (sunindextype i = k + 1; i < n; i++) b[i] -= col_k[i] * bk;
+    }
+    for (sunindextype k = n - 1; k > 0; k--) {
+        const realtype* col_k = a[k];
+        b[k] /= col_k[k];
+        realtype bk = b[k];
+        for (sunindextype i = 0; i < k; i++) b[i] -= col_k[i] * bk;
+    }
+    b[0] /= a[0][0];
+}
+
+/* The dense solver's setup and solve (SUNLinSolSetup_Dense, SUNLinSolSolve_Dense) on these kernels. */
+static int dense_setup(SUNLinearSolver S, SUNMatrix A) {
+    SUNLinearSolverContent_Dense c = (SUNLinearSolverContent_Dense)S->content;
+    if (SM_ROWS_D(A) != SM_COLUMNS_D(A) || SM_ROWS_D(A) != c->N) {
+        c->last_flag = SUNLS_ILL_INPUT;
+        return SUNLS_ILL_INPUT;
+    }
+    c->last_flag = dense_getrf(SM_COLS_D(A), c->N, c->pivots);
+    return c->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+}
+
+static int dense_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
+    (void)tol;
+    SUNLinearSolverContent_Dense c = (SUNLinearSolverContent_Dense)S->content;
+    if (x != b) memcpy(NV_DATA_S(x), NV_DATA_S(b), sizeof(realtype) * (size_t)c->N);
+    dense_getrs(SM_COLS_D(A), c->N, c->pivots, NV_DATA_S(x));
+    c->last_flag = SUNLS_SUCCESS;
+    return SUNLS_SUCCESS;
+}
+
+static SUNMatrix (*dense_clone)(SUNMatrix);
+
+static int dense_copy(SUNMatrix A, SUNMatrix B) {
+    if (SM_ROWS_D(A) != SM_ROWS_D(B) || SM_COLUMNS_D(A) != SM_COLUMNS_D(B)) return SUNMAT_ILL_INPUT;
+    memcpy(SM_DATA_D(B), SM_DATA_D(A), sizeof(realtype) * (size_t)SM_LDATA_D(A));
+    return SUNMAT_SUCCESS;
+}
+
+static int dense_scale_add_identity(realtype c, SUNMatrix A) {
+    realtype* data = SM_DATA_D(A);
+    sunindextype n = SM_LDATA_D(A), rows = SM_ROWS_D(A), cols = SM_COLUMNS_D(A);
+    for (sunindextype k = 0; k < n; k++) data[k] *= c;
+    for (sunindextype j = 0; j < cols && j < rows; j++) data[j * rows + j] += 1.0;
+    return SUNMAT_SUCCESS;
+}
+
+static int dense_zero(SUNMatrix A) {
+    memset(SM_DATA_D(A), 0, sizeof(realtype) * (size_t)SM_LDATA_D(A));
+    return SUNMAT_SUCCESS;
+}
+
+static SUNMatrix dense_matrix_clone(SUNMatrix A) {
+    SUNMatrix B = dense_clone(A);
+    if (B) {
+        B->ops->clone = dense_matrix_clone;
+        B->ops->copy = dense_copy;
+        B->ops->scaleaddi = dense_scale_add_identity;
+        B->ops->zero = dense_zero;
+    }
+    return B;
+}
+
+void ow_use_dense_kernels(SUNLinearSolver S, SUNMatrix A) {
+    S->ops->setup = dense_setup;
+    S->ops->solve = dense_solve;
+    if (A->ops->clone != dense_matrix_clone) dense_clone = A->ops->clone;
+    A->ops->clone = dense_matrix_clone;
+    A->ops->copy = dense_copy;
+    A->ops->scaleaddi = dense_scale_add_identity;
+    A->ops->zero = dense_zero;
 }
