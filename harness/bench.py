@@ -7,7 +7,8 @@ time / wall time), states and event indicators; for the platform examples also
 the trajectory error against the kinematic reference (eqs. 8/9; the
 finite-roller k(n) one for individual-roller Mecanum wheels), printed next to
 the time.  Then the cost of the individual-roller forklift (cs route, 10 s of
-the zigzag) for nRollers = 3..16, as a plot; then MuJoCo models of the same
+the zigzag) for nRollers = 3..16 (below 5 with shorter spokes, see
+:func:`sweep_modifiers`), as a plot; then MuJoCo models of the same
 forklift and kiwi platform with roller bodies (:mod:`harness.mujoco_models`,
 bench-only dependency), run in the same process, with the ratio of real-time
 factors and each one's deviation from eqs. (8)/(9) and from the finite-roller
@@ -114,13 +115,40 @@ def measure(model: str, route: str, repeat: int, options: routes.Options, stop_t
     return row
 
 
+END_RADIUS_SHARE = 0.2  # of a roller's middle radius that the sweep leaves at its ends where the default cannot
+
+
+def sweep_modifiers(n: int, defaults: dict[str, float], n_wheels: int = 4) -> dict[str, float]:
+    """The structural parameters of the sweep point ``nRollers = n``.
+
+    The wheel's default geometry (spoke ``R0 = 0.75*R``, profile radius
+    ``0.95*R``) leaves a roller a radius at its ends,
+    ``R - R0 - profileRadius*(1 - cos(pi/n))``, only for n >= 5 (the wheel's
+    assert). Below that the sweep shortens the spokes, i.e. uses bigger rollers
+    as real 3- and 4-roller wheels do, so that the ends keep
+    ``END_RADIUS_SHARE`` of the middle radius: ``R - R0 = profileRadius*(1 -
+    cos(pi/n))/(1 - END_RADIUS_SHARE)`` (n = 3: R0 = 0.41*R, n = 4: 0.65*R).
+    """
+    mods: dict[str, float] = {"nRollers": n}
+    R = defaults[f"{platforms.PLATFORM}.R"]
+    profile = defaults.get(f"{platforms.PLATFORM}.wheel[1].profileRadius", 0.95 * R)
+    r0 = defaults.get(f"{platforms.PLATFORM}.wheel[1].R0", 0.75 * R)
+    need = profile * (1 - math.cos(math.pi / n)) / (1 - END_RADIUS_SHARE)
+    if R - r0 < need:
+        mods.update({f"{platforms.PLATFORM}.wheel[{i}].R0": R - need for i in range(1, n_wheels + 1)})
+    return mods
+
+
 def sweep(counts: list[int], repeat: int) -> list[dict]:
     """cs-route cost of the individual-roller forklift against nRollers."""
+    from harness import frontend
+
     out = []
+    defaults = frontend.parameter_values(SWEEP_MODEL)
     for n in counts:
-        options = routes.Options(stop_time=MANOEUVRE, modifiers={"nRollers": n})
+        options = routes.Options(stop_time=MANOEUVRE, modifiers=sweep_modifiers(n, defaults))
         row = measure(SWEEP_MODEL, "cs", repeat, options, MANOEUVRE)
-        out.append({"nRollers": n, **asdict(row), "rtf": row.rtf})
+        out.append({"nRollers": n, "modifiers": dict(options.modifiers), **asdict(row), "rtf": row.rtf})
         _print_row(row, f"nRollers={n}")
     return out
 
@@ -216,9 +244,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("models", nargs="*", help="default: every example")
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--routes", default=",".join(BENCH_ROUTES), help="comma-separated (native, fmu, cs, openmodelica)")
-    p.add_argument("--rollers", default="5-16",
-                   help="nRollers of the sweep, e.g. 5-16 or 6,8 ('' for none); below 5 the default roller profile "
-                        "leaves the rollers no radius at their ends (the wheel's assert says so)")
+    p.add_argument("--rollers", default="3-16",
+                   help="nRollers of the sweep, e.g. 3-16 or 6,8 ('' for none); below 5 the sweep shortens the spokes "
+                        "R0 (bigger rollers) so that the roller ends keep a radius (see sweep_modifiers)")
     p.add_argument("--no-mujoco", action="store_true")
     p.add_argument("--smoke", action="store_true", help="CI: one short example, cs route, no sweep, no MuJoCo")
     p.add_argument("--out", type=Path, default=OUT)

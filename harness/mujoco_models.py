@@ -9,8 +9,9 @@ is a body on a hinge driven by a velocity servo; each roller an ellipsoid body
 on a hinge about its own axis, which lies in the rim's tangent plane at the
 roller angle, as in eq. (3)-(4).  :func:`run` drives it with the wheel speeds
 that eqs. (8)/(9) give for the paper's turn-while-translate command (as our
-examples do) with MuJoCo's own contact (soft, elliptic friction cones), 2 ms
-steps, one thread, and returns the pose on the output grid and the wall time
+examples do) through velocity servos, with MuJoCo's own contact (soft,
+elliptic friction cones), 1 ms steps, one thread (see SERVO_GAIN and
+TIMESTEP for why these values), and returns the pose on the output grid and the wall time
 of the stepping alone.
 
 MuJoCo (PyPI ``mujoco``) is a bench-only dependency (``pip install .[bench]``,
@@ -31,8 +32,16 @@ from harness.platforms import PLATFORM, PlatformSetup
 
 HUB_SHARE = 0.8  # of a wheel's mass; the rollers share the rest
 FRICTION = 0.9  # sliding friction of the rollers on the ground (our tables: FM/Fz about 0.9 to 1)
-SERVO_GAIN = 200.0  # N.m.s/rad per kg of platform mass: a stiff speed drive, as IdealSpeedDrive
-TIMESTEP = 2e-3
+# Velocity servo gain, N.m.s/rad per kg of platform mass (kv = SERVO_GAIN*m/nWheels*R). Our
+# IdealSpeedDrive imposes the speed exactly; a servo can only approach it.  The earlier 200 (kv
+# about 125 N.m.s/rad, i.e. 12500 N.s/m at the rim, behind MuJoCo's soft contact) made the
+# rollers slide sideways whenever the wheel speeds changed: on the zigzag 32 % off eq. (8) at
+# 2 ms and still 8 % at 0.25 ms.  With 20 the wheels track within 0.15 rad/s (2-3 %) and the result converges
+# with the step: 7.9 / 6.6 / 6.0 % off eq. (8) at 2 / 1 / 0.5 ms (finite rollers predict 4.7 %).
+SERVO_GAIN = 20.0
+# MuJoCo's step: 1 ms, where the zigzag is within about 2 % of the finite-roller reference
+# (3.7 % at 2 ms, 1.6 % at 0.5 ms).
+TIMESTEP = 1e-3
 
 
 @dataclass
