@@ -55,6 +55,7 @@ class Row:
     event_indicators: int | None = None
     position_error: float | None = None  # max position error / path length
     heading_error_deg: float | None = None
+    position_error_plain: float | None = None  # against plain eqs. (8)/(9), without the finite-roller factor
     stats: dict[str, float] = field(default_factory=dict)
     error: str | None = None
 
@@ -70,25 +71,20 @@ def _timed(model: str, route: str, options: routes.Options) -> tuple[float, obje
     return float(result.stats.get("integration_seconds", wall)), result
 
 
-def _tracking(result, build: routes.Build | None) -> tuple[float | None, float | None]:
+def _tracking(result, build: routes.Build | None) -> tuple[float | None, float | None, float | None]:
+    """Position error / path and heading error (deg) against the reference kinematics of the example
+    (k(n) for individual-roller Mecanum wheels), and the position error against plain eqs. (8)/(9)."""
     if build is None or build.fmu is None:
-        return None, None
-    parameters = platforms.parameters_of(build.fmu)
-    if not platforms.is_platform_example(parameters):
-        return None, None
-    setup = platforms.setup_of(parameters)
-    n = parameters.get(f"{platforms.PLATFORM}.nRollers")
-    if setup.n_rollers is None and n is not None and setup.kind == "mecanum":
-        # The compiled FMUs declare R0 and profileRadius as calculated parameters, so setup_of
-        # does not see the individual rollers: the finite-roller reference k(n) applies.
-        g = setup.geometry
-        setup = dataclasses.replace(setup, n_rollers=int(n), reference=MecanumGeometry(
-            g.L, g.W, g.R, g.roller_angle, finite_roller_factor(int(n))))
+        return None, None, None
+    if not platforms.is_platform_example(platforms.parameters_of(build.fmu)):
+        return None, None, None
+    setup = platforms.setup_of(build.fmu)
     try:
         _, metrics = platforms.evaluate(result, setup)
+        _, plain = platforms.evaluate(result, dataclasses.replace(setup, reference=setup.geometry))
     except KeyError:
-        return None, None
-    return metrics.relative_position_error, metrics.max_heading_error_deg
+        return None, None, None
+    return metrics.relative_position_error, metrics.max_heading_error_deg, plain.relative_position_error
 
 
 def measure(model: str, route: str, repeat: int, options: routes.Options, stop_time: float) -> Row:
@@ -109,7 +105,7 @@ def measure(model: str, route: str, repeat: int, options: routes.Options, stop_t
                 cs_build = routes.prepare(model, "cs", options)
             except HarnessError:
                 cs_build = None
-        row.position_error, row.heading_error_deg = _tracking(result, cs_build)
+        row.position_error, row.heading_error_deg, row.position_error_plain = _tracking(result, cs_build)
     except HarnessError as error:
         row.error = str(error).splitlines()[0]
     return row
@@ -169,7 +165,7 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
             print(f"MuJoCo {model}: our build failed: {error}")
             continue
         parameters = platforms.parameters_of(build.fmu)
-        setup = platforms.setup_of(parameters)
+        setup = platforms.setup_of(build.fmu)
         run = mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL)
         vx, vy, om = turn_while_translate(run.t)
         w = setup.geometry.inverse(vx, vy, om)
@@ -187,6 +183,7 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
             entry["ours_rtf"] = ours.rtf
             entry["rtf_ratio_ours_over_mujoco"] = ours.rtf / entry["mujoco_rtf"]
             entry["ours_position_error"] = ours.position_error
+            entry["ours_position_error_plain"] = ours.position_error_plain
         out.append(entry)
         print(f"MuJoCo {model.rsplit('.', 1)[-1]} ({n_rollers} rollers, {mujoco_models.TIMESTEP * 1e3:g} ms): "
               f"RTF {entry['mujoco_rtf']:.1f}; off eq. (8)/(9) {100 * entry['mujoco_position_error_plain']:.2f}%, "
@@ -207,6 +204,8 @@ def _print_row(row: Row, label: str | None = None) -> None:
         return
     err = "" if row.position_error is None else \
         f"  err {100 * row.position_error:.3f}% / {row.heading_error_deg:.3f} deg"
+    if row.position_error_plain is not None and abs(row.position_error_plain - row.position_error) > 1e-12:
+        err += f" (eq. 8/9: {100 * row.position_error_plain:.2f}%)"
     print(f"{name:46s} {row.route:6s} {row.model_time:5.1f} {_fmt(row.build_s, '8.2f')} {_fmt(row.wall_s, '9.4f')} "
           f"{_fmt(row.rtf, '9.1f')} {_fmt(row.states, '6d')} {_fmt(row.event_indicators, '5d')}{err}")
 
