@@ -82,7 +82,15 @@ def mjcf(parameters: Mapping[str, float], setup: PlatformSetup, n_rollers: int) 
     R0 = _p(p, "wheel[1].R0", 0.75 * R)
     b = R - R0
     nw = setup.n_wheels
-    yaws = _vec(p, "wheelYaws", nw)
+    # The wheels' yaws: the kiwi platform binds them to its wheelAngles (wheelYaws = wheelAngles - 90 deg:
+    # each wheel rolls along the tangent of its circle), which makes them calculated parameters of the FMU
+    # that parameters_of does not list; reading them as 0 had all three kiwi wheels roll along x.
+    if f"{PLATFORM}.wheelYaws[1]" in p:
+        yaws = _vec(p, "wheelYaws", nw)
+    elif f"{PLATFORM}.wheelAngles[1]" in p:
+        yaws = _vec(p, "wheelAngles", nw) - math.pi / 2
+    else:
+        yaws = np.zeros(nw)
     # The Mecanum platform binds rollerAngles to rollerAngle*mirror (eq. 7); the kiwi's are 0.
     if f"{PLATFORM}.rollerAngles[1]" in p:
         deltas = _vec(p, "rollerAngles", nw)
