@@ -204,6 +204,29 @@ def test_a_computed_parameter_cannot_be_set_on_the_cs_route() -> None:
         simulate_model_cs("OmniWheels.Verification.InertiaConstantTorque", params={"inertia.J": 5.0})
 
 
+BOUND = """package Bound
+  model Ramp "x = b*t with b bound to 3*a"
+    parameter Real a = 2;
+    parameter Real b = 3*a;
+    Real x(start=0, fixed=true);
+  equation
+    der(x) = b;
+    annotation(experiment(StopTime=1, Interval=0.01, Tolerance=1e-8));
+  end Ramp;
+end Bound;
+"""
+
+
+@pytest.mark.parametrize("modifiers, slope", [({"b": 1.5}, 1.5), ({"a": 1.0}, 3.0), ({"a": 1.0, "b": 0.5}, 0.5)])
+def test_a_modifier_replaces_a_parameter_binding(modifiers: dict, slope: float, write_mo) -> None:
+    """A build modifier of a bound parameter replaces its binding (as a Modelica modifier does), one of an
+    independent parameter propagates to the parameters bound to it: x(1) = b."""
+    path = write_mo("Bound", BOUND)
+    info = build_compiled("Bound.Ramp", library_file=path, cache_dir=path.parent / "cache", modifiers=modifiers)
+    r = simulate_cs(info.fmu("3.0"), SolverOptions(0.0, 1.0, 0.01, 1e-8), model="Bound.Ramp")
+    assert float(np.asarray(r["x"])[-1]) == pytest.approx(slope, rel=1e-9)
+
+
 # ------------------------------------------------------------- the constructs
 
 @pytest.fixture(scope="module")

@@ -48,7 +48,9 @@ def build_fmu(
 
     The experiment annotation becomes the FMU's default experiment.
     ``modifiers`` fix structural parameters (``{"nRollers": 8}``): the model is
-    recompiled with them, and the FMU is cached under its own name. Errors are
+    recompiled with them, and the FMU is cached under its own name; a modifier
+    of a parameter with a binding (``{"platform.wheel[1].R0": 0.04}``) replaces
+    the binding. Errors are
     :class:`~harness.errors.HarnessError` subclasses naming the model.
     """
     t0 = time.perf_counter()
@@ -61,7 +63,7 @@ def build_fmu(
         counts = (read_resource(out) or {}).get("counts", {})
         return BuildInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts.get("states", -1),
                          counts.get("event_indicators", -1), counts.get("nonlinear_blocks", -1))
-    return export_model(model, _dae_of(model, library_file, modifiers), out, options)
+    return export_model(model, _dae_of(model, library_file, modifiers), out, options, modifiers=modifiers)
 
 
 def build_compiled(
@@ -82,4 +84,4 @@ def build_compiled(
     if all(p.exists() for p in out.values()) and not force:
         counts = read_counts(out["3.0"])
         return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
-    return export_compiled(model, _dae_of(model, library_file, modifiers), out, options)
+    return export_compiled(model, _dae_of(model, library_file, modifiers), out, options, modifiers=modifiers)

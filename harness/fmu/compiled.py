@@ -21,6 +21,7 @@ import uuid
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Mapping
 from xml.sax.saxutils import quoteattr
 
 import fmpy
@@ -68,10 +69,12 @@ def paths_for(cache_dir: Path, model: str, key: str) -> dict[str, Path]:
     return {v: cache_dir / f"{model}-{key}.fmi{v[0]}.fmu" for v in VERSIONS}
 
 
-def export_compiled(model: str, dae_json: dict, out: dict[str, Path], options: ExportOptions) -> CompiledInfo:
-    """Translate, causalize, generate, compile and pack ``model`` into the FMUs ``out[version]``."""
+def export_compiled(model: str, dae_json: dict, out: dict[str, Path], options: ExportOptions, *,
+                    modifiers: Mapping[str, float] | None = None) -> CompiledInfo:
+    """Translate, causalize, generate, compile and pack ``model`` into the FMUs ``out[version]``
+    (``modifiers``: see :func:`harness.fmu.dae.translate`)."""
     t0 = time.perf_counter()
-    flat = translate(dae_json, model)
+    flat = translate(dae_json, model, modifiers)
     em = causalize(flat)
     identifier = model_identifier(model)
     token = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"omniwheels:{model}:{out['3.0'].name}")) + "}"

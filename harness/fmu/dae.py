@@ -26,7 +26,7 @@ from __future__ import annotations
 import itertools
 import re
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
 
 import casadi as ca
 import numpy as np
@@ -168,8 +168,9 @@ def _depends(v: Value) -> bool:
 class _Translator:
     """Evaluates the node pool of one model."""
 
-    def __init__(self, dae: dict[str, Any], model: str) -> None:
+    def __init__(self, dae: dict[str, Any], model: str, overrides: Mapping[str, float] | None = None) -> None:
         self.model = model
+        self.overrides = dict(overrides or {})
         version = dae.get("schema_version")
         if version != SCHEMA_VERSION:
             raise UnsupportedConstructError(
@@ -334,7 +335,12 @@ class _Translator:
         if node is None:
             node = attrs.get("start")
         value: Value
-        if i in self.copied_from and self.shape(self.variables[self.copied_from[i]]) == shape:
+        if var["name"] in self.overrides and not shape:
+            # A modifier of the model replaces the parameter's binding (Rumoca's recompile
+            # applies the structural ones only and keeps the binding of the others).
+            override = self.overrides[var["name"]]
+            value = float(override) if self.scalar_type(var) == "real" else int(override)
+        elif i in self.copied_from and self.shape(self.variables[self.copied_from[i]]) == shape:
             value = self.parameter_value(self.copied_from[i])  # see _modifier_copies
         else:
             value = self.eval(node, {}) if node is not None else 0.0
@@ -893,9 +899,13 @@ class _Translator:
                 raise self.unsupported(f"{section.replace('_', ' ')}")
 
 
-def translate(dae: dict[str, Any], model: str) -> FlatModel:
-    """Build the scalar IR of ``model`` from Rumoca's ``to_dict("dae")``."""
-    tr = _Translator(dae, model)
+def translate(dae: dict[str, Any], model: str, overrides: Mapping[str, float] | None = None) -> FlatModel:
+    """Build the scalar IR of ``model`` from Rumoca's ``to_dict("dae")``.
+
+    ``overrides`` (the modifiers of the build, ``{"platform.wheel[1].R0": 0.04}``) replace the
+    bindings of the scalar parameters they name.
+    """
+    tr = _Translator(dae, model, overrides)
     tr.build_variables()
     tr.build_equations()
     tr.build_events()

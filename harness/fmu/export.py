@@ -31,7 +31,7 @@ import tempfile
 import time
 import zipfile
 from importlib import metadata
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -257,10 +257,12 @@ def _rewrite_zip(path: Path, replacements: dict[str, bytes]) -> None:
     tmp.replace(path)
 
 
-def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions) -> BuildInfo:
-    """Translate, causalize, generate, compile and pack one model into ``out``."""
+def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions, *,
+                 modifiers: Mapping[str, float] | None = None) -> BuildInfo:
+    """Translate, causalize, generate, compile and pack one model into ``out``
+    (``modifiers``: see :func:`harness.fmu.dae.translate`)."""
     t0 = time.perf_counter()
-    flat = translate(dae_json, model)
+    flat = translate(dae_json, model, modifiers)
     em = causalize(flat)
     identifier = model_identifier(model)
     dae, resource = build_dae_builder(em, identifier)
