@@ -7,7 +7,8 @@ time / wall time), states and event indicators; for the platform examples also
 the trajectory error against the kinematic reference (eqs. 8/9; the
 finite-roller k(n) one for individual-roller Mecanum wheels), printed next to
 the time.  Then the cost of the individual-roller forklift (cs route, 10 s of
-the zigzag) for nRollers = 3..16, as a plot; then MuJoCo models of the same
+the zigzag) for nRollers = 3..16 (below 5 with shorter spokes, see
+:func:`sweep_modifiers`), as a plot; then MuJoCo models of the same
 forklift and kiwi platform with roller bodies (:mod:`harness.mujoco_models`,
 bench-only dependency), run in the same process, with the ratio of real-time
 factors and each one's deviation from eqs. (8)/(9) and from the finite-roller
@@ -53,6 +54,7 @@ class Row:
     event_indicators: int | None = None
     position_error: float | None = None  # max position error / path length
     heading_error_deg: float | None = None
+    position_error_plain: float | None = None  # against plain eqs. (8)/(9), without the finite-roller factor
     stats: dict[str, float] = field(default_factory=dict)
     error: str | None = None
 
@@ -68,18 +70,20 @@ def _timed(model: str, route: str, options: routes.Options) -> tuple[float, obje
     return float(result.stats.get("integration_seconds", wall)), result
 
 
-def _tracking(result, build: routes.Build | None) -> tuple[float | None, float | None]:
+def _tracking(result, build: routes.Build | None) -> tuple[float | None, float | None, float | None]:
+    """Position error / path and heading error (deg) against the reference kinematics of the example
+    (k(n) for individual-roller Mecanum wheels), and the position error against plain eqs. (8)/(9)."""
     if build is None or build.fmu is None:
-        return None, None
-    parameters = platforms.parameters_of(build.fmu)
-    if not platforms.is_platform_example(parameters):
-        return None, None
+        return None, None, None
+    if not platforms.is_platform_example(platforms.parameters_of(build.fmu)):
+        return None, None, None
     setup = platforms.setup_of(build.fmu)
     try:
         _, metrics = platforms.evaluate(result, setup)
+        _, plain = platforms.evaluate(result, dataclasses.replace(setup, reference=setup.geometry))
     except KeyError:
-        return None, None
-    return metrics.relative_position_error, metrics.max_heading_error_deg
+        return None, None, None
+    return metrics.relative_position_error, metrics.max_heading_error_deg, plain.relative_position_error
 
 
 def measure(model: str, route: str, repeat: int, options: routes.Options, stop_time: float) -> Row:
@@ -100,19 +104,46 @@ def measure(model: str, route: str, repeat: int, options: routes.Options, stop_t
                 cs_build = routes.prepare(model, "cs", options)
             except HarnessError:
                 cs_build = None
-        row.position_error, row.heading_error_deg = _tracking(result, cs_build)
+        row.position_error, row.heading_error_deg, row.position_error_plain = _tracking(result, cs_build)
     except HarnessError as error:
         row.error = str(error).splitlines()[0]
     return row
 
 
+END_RADIUS_SHARE = 0.2  # of a roller's middle radius that the sweep leaves at its ends where the default cannot
+
+
+def sweep_modifiers(n: int, defaults: dict[str, float], n_wheels: int = 4) -> dict[str, float]:
+    """The structural parameters of the sweep point ``nRollers = n``.
+
+    The wheel's default geometry (spoke ``R0 = 0.75*R``, profile radius
+    ``0.95*R``) leaves a roller a radius at its ends,
+    ``R - R0 - profileRadius*(1 - cos(pi/n))``, only for n >= 5 (the wheel's
+    assert). Below that the sweep shortens the spokes, i.e. uses bigger rollers
+    as real 3- and 4-roller wheels do, so that the ends keep
+    ``END_RADIUS_SHARE`` of the middle radius: ``R - R0 = profileRadius*(1 -
+    cos(pi/n))/(1 - END_RADIUS_SHARE)`` (n = 3: R0 = 0.41*R, n = 4: 0.65*R).
+    """
+    mods: dict[str, float] = {"nRollers": n}
+    R = defaults[f"{platforms.PLATFORM}.R"]
+    profile = defaults.get(f"{platforms.PLATFORM}.wheel[1].profileRadius", 0.95 * R)
+    r0 = defaults.get(f"{platforms.PLATFORM}.wheel[1].R0", 0.75 * R)
+    need = profile * (1 - math.cos(math.pi / n)) / (1 - END_RADIUS_SHARE)
+    if R - r0 < need:
+        mods.update({f"{platforms.PLATFORM}.wheel[{i}].R0": R - need for i in range(1, n_wheels + 1)})
+    return mods
+
+
 def sweep(counts: list[int], repeat: int) -> list[dict]:
     """cs-route cost of the individual-roller forklift against nRollers."""
+    from harness import frontend
+
     out = []
+    defaults = frontend.parameter_values(SWEEP_MODEL)
     for n in counts:
-        options = routes.Options(stop_time=MANOEUVRE, modifiers={"nRollers": n})
+        options = routes.Options(stop_time=MANOEUVRE, modifiers=sweep_modifiers(n, defaults))
         row = measure(SWEEP_MODEL, "cs", repeat, options, MANOEUVRE)
-        out.append({"nRollers": n, **asdict(row), "rtf": row.rtf})
+        out.append({"nRollers": n, "modifiers": dict(options.modifiers), **asdict(row), "rtf": row.rtf})
         _print_row(row, f"nRollers={n}")
     return out
 
@@ -133,7 +164,7 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
             print(f"MuJoCo {model}: our build failed: {error}")
             continue
         parameters = platforms.parameters_of(build.fmu)
-        setup = platforms.setup_of(parameters)
+        setup = platforms.setup_of(build.fmu)
         run = mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL)
         vx, vy, om = turn_while_translate(run.t)
         w = setup.geometry.inverse(vx, vy, om)
@@ -151,6 +182,7 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
             entry["ours_rtf"] = ours.rtf
             entry["rtf_ratio_ours_over_mujoco"] = ours.rtf / entry["mujoco_rtf"]
             entry["ours_position_error"] = ours.position_error
+            entry["ours_position_error_plain"] = ours.position_error_plain
         out.append(entry)
         print(f"MuJoCo {model.rsplit('.', 1)[-1]} ({n_rollers} rollers, {mujoco_models.TIMESTEP * 1e3:g} ms): "
               f"RTF {entry['mujoco_rtf']:.1f}; off eq. (8)/(9) {100 * entry['mujoco_position_error_plain']:.2f}%, "
@@ -171,6 +203,8 @@ def _print_row(row: Row, label: str | None = None) -> None:
         return
     err = "" if row.position_error is None else \
         f"  err {100 * row.position_error:.3f}% / {row.heading_error_deg:.3f} deg"
+    if row.position_error_plain is not None and abs(row.position_error_plain - row.position_error) > 1e-12:
+        err += f" (eq. 8/9: {100 * row.position_error_plain:.2f}%)"
     print(f"{name:46s} {row.route:6s} {row.model_time:5.1f} {_fmt(row.build_s, '8.2f')} {_fmt(row.wall_s, '9.4f')} "
           f"{_fmt(row.rtf, '9.1f')} {_fmt(row.states, '6d')} {_fmt(row.event_indicators, '5d')}{err}")
 
@@ -208,9 +242,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("models", nargs="*", help="default: every example")
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--routes", default=",".join(BENCH_ROUTES), help="comma-separated (native, fmu, cs, openmodelica)")
-    p.add_argument("--rollers", default="5-16",
-                   help="nRollers of the sweep, e.g. 5-16 or 6,8 ('' for none); below 5 the default roller profile "
-                        "leaves the rollers no radius at their ends (the wheel's assert says so)")
+    p.add_argument("--rollers", default="3-16",
+                   help="nRollers of the sweep, e.g. 3-16 or 6,8 ('' for none); below 5 the sweep shortens the spokes "
+                        "R0 (bigger rollers) so that the roller ends keep a radius (see sweep_modifiers)")
     p.add_argument("--no-mujoco", action="store_true")
     p.add_argument("--smoke", action="store_true", help="CI: one short example, cs route, no sweep, no MuJoCo")
     p.add_argument("--out", type=Path, default=OUT)

@@ -58,7 +58,9 @@ def build_fmu(
 
     The experiment annotation becomes the FMU's default experiment.
     ``modifiers`` fix structural parameters (``{"nRollers": 8}``): the model is
-    recompiled with them, and the FMU is cached under its own name. Errors are
+    recompiled with them, and the FMU is cached under its own name; a modifier
+    of a parameter with a binding (``{"platform.wheel[1].R0": 0.04}``) replaces
+    the binding. Errors are
     :class:`~harness.errors.HarnessError` subclasses naming the model.
     """
     t0 = time.perf_counter()
@@ -75,7 +77,7 @@ def build_fmu(
         return BuildInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts.get("states", -1),
                          counts.get("event_indicators", -1), counts.get("nonlinear_blocks", -1))
     dae = _dae_of(model, library_file, modifiers)
-    flat = translate(dae, model)
+    flat = translate(dae, model, modifiers)
     if flat.is_hybrid():
         info = build_compiled(model, library_file=library_file, cache_dir=cache_dir, force=force,
                               modifiers=modifiers, dae=dae)
@@ -114,7 +116,8 @@ def build_compiled(
     if all(p.exists() for p in out.values()) and not force:
         counts = read_counts(out["3.0"])
         return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
-    return export_compiled(model, dae if dae is not None else _dae_of(model, library_file, modifiers), out, options)
+    return export_compiled(model, dae if dae is not None else _dae_of(model, library_file, modifiers), out, options,
+                           modifiers=modifiers)
 
 
 def file_stem(model: str) -> str:

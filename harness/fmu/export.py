@@ -31,7 +31,7 @@ import tempfile
 import time
 import zipfile
 from importlib import metadata
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -284,10 +284,11 @@ def _rewrite_zip(path: Path, replacements: dict[str, bytes]) -> None:
 
 
 def export_model(model: str, dae_json: dict, out: Path, options: ExportOptions,
-                 flat: FlatModel | None = None) -> BuildInfo:
-    """Translate (unless ``flat`` is the translation already), causalize, generate, compile and pack into ``out``."""
+                 flat: FlatModel | None = None, *, modifiers: Mapping[str, float] | None = None) -> BuildInfo:
+    """Translate (unless ``flat`` is the translation already), causalize, generate, compile and pack into ``out``
+    (``modifiers``: see :func:`harness.fmu.dae.translate`)."""
     t0 = time.perf_counter()
-    flat = flat if flat is not None else translate(dae_json, model)
+    flat = flat if flat is not None else translate(dae_json, model, modifiers)
     em = causalize(flat)
     identifier = model_identifier(model)
     dae, resource = build_dae_builder(em, identifier)
