@@ -27,7 +27,7 @@ import math
 import statistics
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from harness import library, platforms, routes
@@ -80,7 +80,7 @@ def _tracking(result, build: routes.Build | None) -> tuple[float | None, float |
     setup = platforms.setup_of(build.fmu)
     try:
         _, metrics = platforms.evaluate(result, setup)
-        _, plain = platforms.evaluate(result, dataclasses.replace(setup, reference=setup.geometry))
+        _, plain = platforms.evaluate(result, replace(setup, reference=setup.geometry))
     except KeyError:
         return None, None, None
     return metrics.relative_position_error, metrics.max_heading_error_deg, plain.relative_position_error
