@@ -13,22 +13,29 @@ import pytest
 # --- library / native fixtures -------------------------------------------------
 
 
-@pytest.fixture
-def write_mo(tmp_path: Path) -> Callable[[str, str], Path]:
-    """Write a one-package Modelica file ``<tmp>/<Pkg>/package.mo`` and return its path.
+def write_package(root: Path, package: str, source: str) -> Path:
+    """Write a one-package Modelica file ``<root>/<Pkg>/package.mo`` and return its path.
 
     Each package gets its own directory because a Rumoca Session scans the
     directory of the file it loads.
     """
+    folder = root / package
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / "package.mo"
+    path.write_text(source, encoding="utf-8")
+    return path
 
-    def _write(package: str, source: str) -> Path:
-        folder = tmp_path / package
-        folder.mkdir(parents=True, exist_ok=True)
-        path = folder / "package.mo"
-        path.write_text(source, encoding="utf-8")
-        return path
 
-    return _write
+@pytest.fixture
+def write_mo(tmp_path: Path) -> Callable[[str, str], Path]:
+    """``write_package`` into this test's temporary directory."""
+    return lambda package, source: write_package(tmp_path, package, source)
+
+
+@pytest.fixture(scope="session")
+def write_shared_mo(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str, str], Path]:
+    """``write_package`` into a directory of its own that lives for the session (for module-scoped libraries)."""
+    return lambda package, source: write_package(tmp_path_factory.mktemp(package.lower()), package, source)
 
 
 # --- end library / native fixtures ---------------------------------------------

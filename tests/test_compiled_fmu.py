@@ -230,12 +230,8 @@ def test_a_modifier_replaces_a_parameter_binding(modifiers: dict, slope: float, 
 # ------------------------------------------------------------- the constructs
 
 @pytest.fixture(scope="module")
-def constructs_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    folder = tmp_path_factory.mktemp("constructs") / "Constructs"
-    folder.mkdir()
-    path = folder / "package.mo"
-    path.write_text(PACKAGE, encoding="utf-8")
-    return path
+def constructs_file(write_shared_mo) -> Path:
+    return write_shared_mo("Constructs", PACKAGE)
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.model for c in CASES])

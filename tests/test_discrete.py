@@ -294,12 +294,8 @@ CASES = [
 
 
 @pytest.fixture(scope="module")
-def library(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    folder = tmp_path_factory.mktemp("discrete") / "Discrete"
-    folder.mkdir()
-    path = folder / "package.mo"
-    path.write_text(PACKAGE, encoding="utf-8")
-    return path
+def library(write_shared_mo) -> Path:
+    return write_shared_mo("Discrete", PACKAGE)
 
 
 def run(route: str, model: str, library: Path, events: EventLog | None = None) -> Result:

@@ -96,12 +96,8 @@ end Defects;
 
 
 @pytest.fixture(scope="module")
-def defects(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    folder = tmp_path_factory.mktemp("defects") / "Defects"
-    folder.mkdir()
-    path = folder / "package.mo"
-    path.write_text(PACKAGE, encoding="utf-8")
-    return path
+def defects(write_shared_mo) -> Path:
+    return write_shared_mo("Defects", PACKAGE)
 
 
 def run(route: str, model: str, lib: Path) -> Result:
