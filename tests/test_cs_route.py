@@ -17,11 +17,13 @@ from harness.cosim import simulate_model_cs
 from harness.result import compare
 from harness.simulate import EventLog, simulate_model
 
-# The individual-roller platforms (69-88 states) are compared over their first roller hand-overs
-# only: at the comparison's tolerance the ME route (fmpy's loop, Python in every right-hand side)
-# takes about 25 s per 0.1 s of them. Their whole runs are checked against the kinematics on the
-# cs route in tests/test_platforms.py.
+# The individual-roller platforms are compared over their first roller hand-overs only: at the
+# comparison's tolerance the ME route (fmpy's loop, Python in every right-hand side) takes about
+# 25 s per 0.1 s of the one with roller inertia (88 states) and seconds per 0.1 s of the massless
+# ones. Their whole runs are checked against the kinematics on the cs route in
+# tests/test_platforms.py.
 ROLLER_WINDOWS = {"OmniWheels.Examples.MecanumZigzagRollers": 0.3,  # 6 hand-overs
+                  "OmniWheels.Examples.MecanumZigzagRollerInertia": 0.3,  # 6
                   "OmniWheels.Examples.KiwiZigzagRollers": 0.3,  # 5
                   "OmniWheels.Examples.MecanumStrafeRollers": 0.6}  # 5, after the start of the ramp
 EXAMPLES = [c.name for c in library.simulatable_models() if ".Examples." in c.name and c.name not in ROLLER_WINDOWS]

@@ -32,7 +32,7 @@ G = 9.81
 SINGLE_ROLLER = ["MecanumZigzag", "KiwiZigzag", "MecanumStraight", "MecanumStrafe", "MecanumDiagonal", "KiwiStraight",
                  "KiwiStrafe", "KiwiDiagonal", "MecanumOffCentreLoad", "KiwiOffCentreLoad"]
 SPINS = ["MecanumSpin", "KiwiSpin"]
-INDIVIDUAL_ROLLER = ["MecanumZigzagRollers", "KiwiZigzagRollers"]
+INDIVIDUAL_ROLLER = ["MecanumZigzagRollers", "KiwiZigzagRollers", "MecanumZigzagRollerInertia"]
 # Targets of issue 7: position error relative to the path length, heading error.
 SRW_POSITION, SRW_HEADING_DEG = 0.01, 1.0
 IRW_POSITION, IRW_HEADING_DEG = 0.015, 1.5
@@ -96,6 +96,27 @@ def test_strafe_shortfall_of_individual_rollers_is_one_minus_one_over_k(n: int) 
     mean = np.trapezoid(vy[window], t[window]) / (t[window][-1] - t[window][0])
     shortfall = 1 - mean / 0.5
     assert shortfall == pytest.approx(1 - 1 / finite_roller_factor(n), abs=0.005)
+
+
+def test_rollers_without_inertia_give_the_trajectory_of_rollers_with_inertia() -> None:
+    """The MasslessRollerWheel (rollers rolling without spin inertia, one axial tire deflection per
+    wheel) against the IndividualRollerWheel (roller spins, a tire per roller) on the forklift's
+    zigzag: the trajectories agree to well within the finite-roller model's own error against k(n)
+    (0.7% of the path), so the rollers' inertia does not shape the platform's motion."""
+    massless, inertia = run("MecanumZigzagRollers"), run("MecanumZigzagRollerInertia")
+    t = inertia.time
+    x = np.interp(t, massless.time, massless[f"{PLATFORM}.x"])
+    y = np.interp(t, massless.time, massless[f"{PLATFORM}.y"])
+    psi = np.interp(t, massless.time, massless[f"{PLATFORM}.psi"])
+    path = np.sum(np.hypot(np.diff(inertia[f"{PLATFORM}.x"]), np.diff(inertia[f"{PLATFORM}.y"])))
+    assert path > 1.5
+    gap = np.hypot(x - inertia[f"{PLATFORM}.x"], y - inertia[f"{PLATFORM}.y"])
+    assert np.max(gap) < 1e-3 * path, f"{1e3 * np.max(gap):.2f} mm over {path:.2f} m"
+    assert np.degrees(np.max(np.abs(psi - inertia[f"{PLATFORM}.psi"]))) < 0.05
+    # the wheel loads agree on average (their hand-over bumps are the same geometry)
+    for i in range(1, 5):
+        mean_massless = np.mean(np.interp(t, massless.time, massless[f"{PLATFORM}.Fz[{i}]"]))
+        assert mean_massless == pytest.approx(np.mean(inertia[f"{PLATFORM}.Fz[{i}]"]), rel=1e-3)
 
 
 # --- commands and odometry ---------------------------------------------------------------------------
@@ -256,7 +277,8 @@ def test_swapping_the_wheel_type_is_one_redeclare(kind: str) -> None:
     base = library.get_class(f"{EX}BaseClasses.Partial{kind}RollersExample")
     code = " ".join(mask(base.path.read_text(encoding="utf-8")).split())  # strings and comments blanked
     assert code.count("redeclare") == 1
-    assert "redeclare OmniWheels.Wheels.IndividualRollerWheel wheel" in code
+    assert "redeclare RollerWheel wheel" in code
+    assert "replaceable model RollerWheel = OmniWheels.Wheels.MasslessRollerWheel" in code
     rollers = run(f"{kind}ZigzagRollers", stop_time=0.05)
     single = run(f"{kind}Zigzag", stop_time=0.05)
     n_wheels = 4 if kind == "Mecanum" else 3

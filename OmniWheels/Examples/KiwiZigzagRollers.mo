@@ -12,12 +12,12 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=4, Interval=0.01, Tolerance=1e-8),
+    experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 <a href=\"modelica://OmniWheels.Examples.KiwiZigzag\">KiwiZigzag</a> with the
 omni-wheels swapped by one <code>redeclare</code> for
-<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>s
+<a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a>s
 of 6 rollers each (roller angle 0).
 </p><p>
 Plot <code>platform.y</code> against <code>platform.x</code> (the trajectory of

@@ -16,7 +16,7 @@ equation
     Documentation(info="<html>
 <p>
 <a href=\"modelica://OmniWheels.Examples.MecanumStrafe\">MecanumStrafe</a> on
-<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>s of
+<a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a>s of
 <code>nRollers</code> rollers, commanded with eq. (8) as printed: wheels 1 and 3 turn
 forward and wheels 2 and 4 backward at 5 rad/s.
 </p>

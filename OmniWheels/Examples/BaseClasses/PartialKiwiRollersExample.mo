@@ -4,11 +4,20 @@ partial model PartialKiwiRollersExample
   extends OmniWheels.Icons.Example;
 
   parameter Integer nRollers(min=3) = 6 "Rollers per wheel";
+  replaceable model RollerWheel = OmniWheels.Wheels.MasslessRollerWheel
+    constrainedby OmniWheels.Wheels.Interfaces.PartialIndividualRollerWheel
+    "The individual-roller wheel (MasslessRollerWheel; IndividualRollerWheel for rollers with spin inertia)"
+    annotation (choicesAllMatching=true, Documentation(info="<html>
+<p>
+The wheel model of all wheels of the platform, one of the individual-roller
+wheels (a subclass of PartialIndividualRollerWheel).
+</p>
+</html>"));
 
   OmniWheels.Platforms.Kinematics.KiwiInverse inverse(r=platform.r, R=platform.R) "Eq. (9): wheel speed commands"
     annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   OmniWheels.Platforms.KiwiPlatform platform(nRollers=nRollers,
-    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel)
+    redeclare RollerWheel wheel)
     "The kiwi robot on individual-roller omni-wheels (ideal speed drives)"
     annotation (Placement(transformation(extent={{20,-20},{60,20}})));
 
@@ -27,8 +36,13 @@ equation
 <p>
 <a href=\"modelica://OmniWheels.Examples.BaseClasses.PartialKiwiExample\">PartialKiwiExample</a>
 with the wheels swapped by one <code>redeclare</code> for
-<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>s
-of <code>nRollers</code> rollers each. An omni-wheel's rollers keep their axes along
+individual-roller wheels
+of <code>nRollers</code> rollers each: the
+<a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a> by
+default, whose rollers have no spin inertia (the vehicle's motion is the same, at a
+fraction of the cost); an extending example that declares
+<code>redeclare model RollerWheel = OmniWheels.Wheels.IndividualRollerWheel</code>
+gives the rollers their inertia and tire dynamics. An omni-wheel's rollers keep their axes along
 the wheel's forward direction whatever the hub angle, so eq. (9) holds for them
 as for the single-roller wheel: no finite-roller factor.
 </p>

@@ -4,12 +4,21 @@ partial model PartialMecanumRollersExample
   extends OmniWheels.Icons.Example;
 
   parameter Integer nRollers(min=3) = 6 "Rollers per wheel";
+  replaceable model RollerWheel = OmniWheels.Wheels.MasslessRollerWheel
+    constrainedby OmniWheels.Wheels.Interfaces.PartialIndividualRollerWheel
+    "The individual-roller wheel (MasslessRollerWheel; IndividualRollerWheel for rollers with spin inertia)"
+    annotation (choicesAllMatching=true, Documentation(info="<html>
+<p>
+The wheel model of all wheels of the platform, one of the individual-roller
+wheels (a subclass of PartialIndividualRollerWheel).
+</p>
+</html>"));
 
   OmniWheels.Platforms.Kinematics.MecanumInverse inverse(L=platform.L, W=platform.W, R=platform.R,
     rollerAngle=platform.rollerAngle) "Eq. (8): wheel speed commands"
     annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   OmniWheels.Platforms.MecanumPlatform platform(nRollers=nRollers,
-    redeclare OmniWheels.Wheels.IndividualRollerWheel wheel) "The forklift on individual-roller wheels (ideal speed drives)"
+    redeclare RollerWheel wheel) "The forklift on individual-roller wheels (ideal speed drives)"
     annotation (Placement(transformation(extent={{20,-20},{60,20}})));
 
   Units.Velocity vxRef = inverse.vx "Commanded velocity of the platform centre along the platform x axis";
@@ -27,8 +36,13 @@ equation
 <p>
 <a href=\"modelica://OmniWheels.Examples.BaseClasses.PartialMecanumExample\">PartialMecanumExample</a>
 with the forklift's wheels swapped by one <code>redeclare</code> for
-<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>s
-of <code>nRollers</code> rollers each. The wheel speeds come from eq. (8) as
+individual-roller wheels
+of <code>nRollers</code> rollers each: the
+<a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a> by
+default, whose rollers have no spin inertia (the vehicle's motion is the same, at a
+fraction of the cost); an extending example that declares
+<code>redeclare model RollerWheel = OmniWheels.Wheels.IndividualRollerWheel</code>
+gives the rollers their inertia and tire dynamics. The wheel speeds come from eq. (8) as
 printed (set <code>inverse(useFiniteRollerFactor=true, nRollers=nRollers)</code> to
 command the finite-roller kinematics instead).
 </p>

@@ -10,6 +10,7 @@ model RollerContact
   input Units.Length p "Penetration of the roller's profile into the ground";
   input Units.Velocity pDot "Penetration rate";
   output Units.Force fz "Normal force of the ground on the roller (>= 0)";
+  output Real share(unit="1") "1 while the roller holds the wheel's contact (inside its sector and below the ground), else 0";
 equation
   // One plain relation: the roller touches while it is the lowest one (inside
   // its sector |beta| < pi/n: its spoke is nearer the downward direction than
@@ -17,8 +18,8 @@ equation
   // touch-down, lift-off) are state events; the noEvent inside only keeps min()
   // from adding more. At a hand-over the leaving and the entering roller test
   // the same difference with opposite signs, so both switch at one instant.
-  fz = if noEvent(min(min(cosBeta - cosBetaPrev, cosBeta - cosBetaNext), p/R)) > 0 then
-    noEvent(max(cz*p + dz*pDot, 0)) else 0;
+  share = if noEvent(min(min(cosBeta - cosBetaPrev, cosBeta - cosBetaNext), p/R)) > 0 then 1 else 0;
+  fz = share*noEvent(max(cz*p + dz*pDot, 0));
   annotation (
     Icon(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Line(points={{-80,-60},{80,-60}}, color={0,0,0}, thickness=0.5),
@@ -29,13 +30,18 @@ equation
     Documentation(info="<html>
 <p>
 The normal force of one roller of an
-<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>:
+individual-roller wheel
+(<a href=\"modelica://OmniWheels.Wheels.Interfaces.PartialIndividualRollerWheel\">PartialIndividualRollerWheel</a>):
 a spring and damper on the penetration <code>p</code> of the roller's profile,
 that never pull and act only while the roller is the lowest one, i.e. inside
 its sector |beta| &lt; pi/n. The condition is one plain relation, so touch-down,
 lift-off and the hand-over to the next roller are state events located by the
 solver; at a hand-over the leaving and the entering roller test the same
-difference with opposite signs and switch at one instant.
+difference with opposite signs and switch at one instant. <code>share</code>
+is 1 while the roller holds the contact, else 0: a wheel that passes one
+contact state on from roller to roller
+(<a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a>)
+selects the roller with it.
 </p>
 </html>"));
 end RollerContact;

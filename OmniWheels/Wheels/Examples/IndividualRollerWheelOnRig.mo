@@ -8,8 +8,11 @@ model IndividualRollerWheelOnRig "Individual-roller Mecanum wheel on the test ri
   parameter Units.Radius profileRadius = 0.095
     "Radius of the rollers' profile arc, 0.95*R (R: round rim; smaller: more ripple)"
     annotation (Dialog(group="Wheel"));
-  OmniWheels.Wheels.IndividualRollerWheel wheel(R=R, rollerAngle=rollerAngle,
-    nRollers=nRollers, profileRadius=profileRadius) "Wheel under test"
+  replaceable OmniWheels.Wheels.IndividualRollerWheel wheel(R=R, rollerAngle=rollerAngle,
+    nRollers=nRollers, profileRadius=profileRadius)
+    constrainedby OmniWheels.Wheels.Interfaces.PartialIndividualRollerWheel(R=R, rollerAngle=rollerAngle,
+      nRollers=nRollers, profileRadius=profileRadius)
+    "Wheel under test (replaceable: MasslessRollerWheelOnRig redeclares it)"
     annotation (Placement(transformation(extent={{30,-10},{50,10}})));
 
 equation
