@@ -41,6 +41,9 @@ MANOEUVRE = 10.0  # s of the paper's zigzag
 INTERVAL = 0.01
 SMOKE_MODEL = "OmniWheels.Examples.MecanumStraight"
 BENCH_ROUTES = ("native", "fmu", "cs")
+# Against MuJoCo: the forklift with massless rollers and with roller inertia, the kiwi.
+MUJOCO_MODELS = ("OmniWheels.Examples.MecanumZigzagRollers", "OmniWheels.Examples.MecanumZigzagRollerInertia",
+                 "OmniWheels.Examples.KiwiZigzagRollers")
 
 
 @dataclass
@@ -156,7 +159,8 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
         print(f"MuJoCo: not run ({error}; pip install -r requirements-bench.txt)")
         return []
     out = []
-    for model in ("OmniWheels.Examples.MecanumZigzagRollers", "OmniWheels.Examples.KiwiZigzagRollers"):
+    runs: dict[str, object] = {}  # one MuJoCo run per robot: the forklift's serves both roller models
+    for model in MUJOCO_MODELS:
         ours = rows.get((model, "cs"))
         try:
             build = routes.prepare(model, "cs", routes.Options(stop_time=MANOEUVRE))
@@ -165,7 +169,9 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
             continue
         parameters = platforms.parameters_of(build.fmu)
         setup = platforms.setup_of(build.fmu)
-        run = mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL)
+        if setup.kind not in runs:
+            runs[setup.kind] = mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL)
+        run = runs[setup.kind]
         vx, vy, om = turn_while_translate(run.t)
         w = setup.geometry.inverse(vx, vy, om)
         finite = (MecanumGeometry(setup.geometry.L, setup.geometry.W, setup.geometry.R, setup.geometry.roller_angle,
@@ -269,7 +275,7 @@ def main(argv: list[str] | None = None) -> int:
         options = routes.Options(stop_time=MANOEUVRE if is_zigzag else None)
         for route in chosen:
             # The Python-loop ME route of a 10 s individual-roller run takes minutes: once is enough.
-            reps = 1 if (route in ("fmu", "native") and "Rollers" in model) else repeat
+            reps = 1 if (route in ("fmu", "native") and "Roller" in model) else repeat
             row = measure(model, route, reps, options, stop)
             rows[(model, route)] = row
             _print_row(row)

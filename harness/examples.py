@@ -27,13 +27,16 @@ EXAMPLE_SIGNALS: dict[str, tuple[str, ...]] = {
     _TIRE + "TireLiftOff": ("tire.fz", "tire.fx", "tire.fy", "tire.p"),
     _WHEEL_RIG + "CoastingOmniWheel": ("kineticEnergy", "body.v[1]", "body.v[2]", "wheel.omega"),
     _WHEEL_RIG + "CoastingComparison": ("singleRoller.kineticEnergy", "individualRollers.kineticEnergy",
-                                        "singleRoller.body.v[2]", "individualRollers.body.v[2]"),
+                                        "masslessRollers.kineticEnergy", "singleRoller.body.v[2]",
+                                        "individualRollers.body.v[2]", "masslessRollers.body.v[2]"),
     _WHEEL_RIG + "LiftedWheelSpinUp": ("wheel.omega", "drive.tauRef", "wheel.fGround[3]"),
     _WHEEL_RIG + "RegularWheelOnRig": ("wheel.tire.fx", "wheel.tire.fy", "wheel.tire.fz", "drive.tau"),
     _WHEEL_RIG + "SingleRollerWheelOnRig": ("wheel.fFw", "wheel.fR", "wheel.tire.fz", "drive.tau"),
     # Hub force in world axes (fGround[3] is the normal load) and along the roller / rolling axes.
     _WHEEL_RIG + "IndividualRollerWheelOnRig": ("wheel.fGround[1]", "wheel.fGround[2]", "wheel.fGround[3]",
                                                 "wheel.fFw", "wheel.fR", "drive.tau"),
+    _WHEEL_RIG + "MasslessRollerWheelOnRig": ("wheel.fGround[1]", "wheel.fGround[2]", "wheel.fGround[3]",
+                                              "wheel.fFw", "wheel.fR", "drive.tau"),
 }
 """Example model -> the signals worth looking at, from its Documentation ("Plot ...")."""
 

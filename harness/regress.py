@@ -107,7 +107,8 @@ def comparison_signals_for(model: str, result: Result) -> list[str]:
         loads = [n for n in result.names if n.startswith("platform.Fz[")]
         return ["platform.x", "platform.y", "platform.psi", "platform.vx", "platform.vy", "platform.Omega",
                 *wheels, *loads]
-    return [s for s in signals_of(model, []) if s in result]
+    states = [n[4:-1] for n in result.names if n.startswith("der(") and n.endswith(")")]
+    return [s for s in signals_of(model, states) if s in result]
 
 
 def load_reference(model: str, root: Path | None = None) -> tuple[Result, list[str]]:
@@ -162,6 +163,20 @@ def _common_points(result: Result, reference: Result) -> tuple[np.ndarray, np.nd
     return keep[j[match]], keep_ref[match]
 
 
+def _without_event_samples(reference: Result, result: Result) -> Result:
+    """The reference at its output points only, where ``result`` has no samples at events (the cs route).
+
+    Between two output points the result is interpolated linearly; at an event
+    instant of the reference that falls between them, a signal in a fast
+    transient (a hand-over's) would be compared with a chord, not with itself.
+    """
+    if not np.all(_output_points(np.asarray(result.time, dtype=float))):
+        return reference
+    keep = _output_points(np.asarray(reference.time, dtype=float))
+    return Result(reference.time[keep], {n: reference[n][keep] for n in reference.names}, reference.model,
+                  reference.route)
+
+
 def _changes(result: Result, reference: Result, signals: Sequence[str]) -> list[SignalChange]:
     common = _common_points(result, reference)
     out = []
@@ -207,7 +222,7 @@ def check(model: str, result: Result, *, root: Path | None = None, plot_dir: Pat
     """Compare a result of ``model`` (simulated as its experiment says) with its reference."""
     reference, signals = load_reference(model, root)
     outcome = Outcome(model, signals)
-    outcome.failures = compare(result, reference, signals, tol=TUBE_TOL)
+    outcome.failures = compare(result, _without_event_samples(reference, result), signals, tol=TUBE_TOL)
     outcome.changes = _changes(result, reference, signals)
     if outcome.failures and plot_dir is not None:
         failing = [n for n in signals if n in result and any(f.startswith(f"{n}:") for f in outcome.failures)]
@@ -232,6 +247,8 @@ def update(model: str, simulate: Simulator, *, root: Path | None = None, route: 
         old, signals = load_reference(model, root)
     except ReferenceError:
         old, signals = None, comparison_signals_for(model, result)
+    if not signals:
+        raise ReferenceError(f"{listing}: {model} has no signals to compare (name them in harness/examples.py)")
     missing = [s for s in signals if s not in result]
     if missing:
         raise ReferenceError(f"{listing}: {model} has no signal(s) {', '.join(missing)}")

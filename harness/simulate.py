@@ -15,6 +15,7 @@ import ctypes
 import shutil
 import tempfile
 from dataclasses import dataclass, field
+import math
 from math import isclose
 from pathlib import Path
 from typing import Mapping
@@ -311,6 +312,28 @@ class _Counters:
         self.values["restarts"] = self.values.get("restarts", -1.0) + 1
 
 
+def _nominals_from(md, nx: int):
+    """A ``get_nominals(array, n)`` that fills in the states' nominal values of the model description.
+
+    The absolute tolerance of state i is the relative tolerance times its
+    nominal; CasADi's FMUs report 1 for every state at run time, whatever
+    their model description says, so the description is read instead.
+    """
+    nominals = []
+    for derivative in md.derivatives[:nx]:
+        try:
+            value = abs(float(derivative.variable.derivative.nominal))
+        except (AttributeError, TypeError, ValueError):
+            value = 1.0
+        nominals.append(value if value > 0 and math.isfinite(value) else 1.0)
+    nominals += [1.0] * (nx - len(nominals))
+
+    def fill(array, n: int) -> None:
+        for k in range(n):
+            array[k] = nominals[k]
+    return fill
+
+
 def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
          monitors, residuals, typed, variables, log) -> Result:
     name = model or md.modelName
@@ -353,7 +376,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         get_dx=counters.wrap("rhsEvaluations",
                              instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives),
         get_z=counters.wrap("rootEvaluations", instance.getEventIndicators),
-        get_nominals=instance.getNominalsOfContinuousStates,
+        get_nominals=_nominals_from(md, nx),
         set_time=instance.setTime,
         input=_NoInput(),
         startTime=t0,

@@ -269,9 +269,10 @@ def test_source_hash_tracks_changes(tmp_path: Path) -> None:
     assert library.source_hash(copy) != library.source_hash()
 
 
+# The classes of an Examples or Verification package (not a class declared inside one of them,
+# such as the redeclared wheel model of MecanumZigzagRollerInertia).
 EXAMPLES = [c for c in library.find_classes()
-            if c.kind == "model" and not c.partial and (".Examples." in c.name or ".Verification." in c.name)
-            and ".Components." not in c.name and ".BaseClasses." not in c.name]
+            if c.kind == "model" and not c.partial and c.name.rsplit(".", 1)[0].endswith((".Examples", ".Verification"))]
 
 
 @pytest.mark.parametrize("cls", EXAMPLES, ids=[c.name for c in EXAMPLES])

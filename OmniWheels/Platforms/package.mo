@@ -72,7 +72,9 @@ Mecanum wheel speeds over-determine three body velocities: only speeds with
 
 <h4>Finite roller count</h4>
 <p>
-On an <a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>
+On an individual-roller wheel
+(<a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a>,
+<a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>)
 with <code>n</code> rollers, each roller axis lies in the rim's tangent plane and
 tilts as the wheel turns; averaged over a roller pitch a Mecanum wheel acts as
 if <code>tan(delta)</code> were <code>k(n)*tan(delta)</code>,
@@ -101,6 +103,7 @@ the polygon of the wheels gives a warning: the platform may tip.
 
 <h4>Swapping wheels and drives</h4>
 <pre>
+  MecanumPlatform platform(nRollers=6, redeclare OmniWheels.Wheels.MasslessRollerWheel wheel);
   MecanumPlatform platform(nRollers=6, redeclare OmniWheels.Wheels.IndividualRollerWheel wheel);
   MecanumPlatform platform(redeclare OmniWheels.Wheels.Drives.SpeedControlledMotor drive(each tauMax=30));
 </pre>
@@ -116,9 +119,10 @@ forklift's wheels roll 1.2% short of the <code>R</code> of the kinematic equatio
 <p>
 On the paper's zigzag (10 s), the single-roller forklift follows eq. (8)
 within 0.31% of its path and 0.31&deg; of heading, the single-roller kiwi eq. (9)
-within 0.06% and 0.10&deg;; the individual-roller forklift (6 rollers) follows the
-finite-roller reference within 0.67% and 0.71&deg;, and is 5.2% off plain
-eq. (8). What is left is the wheels' slip under the accelerations of the
+within 0.06% and 0.10&deg;; the individual-roller forklift (6 massless rollers per
+wheel) follows the finite-roller reference within 0.71% and 0.75&deg;, and is 5.2% off
+plain eq. (8); with roller inertia (IndividualRollerWheel) its trajectory moves by
+0.04% of the path. What is left is the wheels' slip under the accelerations of the
 manoeuvre and their dynamic rolling radius.
 </p>
 </html>"));

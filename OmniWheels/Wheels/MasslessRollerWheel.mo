@@ -10,6 +10,7 @@ model MasslessRollerWheel
     atTwiceNom(dF0=rollerData.x2Nom.dF0, sM=rollerData.x2Nom.sM, FM=rollerData.x2Nom.FM,
       sS=rollerData.x2Nom.sS, FS=rollerData.x2Nom.FS),
     c=rollerData.cx, d=rollerData.dx, vNum=rollerData.vNum,
+    eNominal=1e-3,
     name="rollerData.x", cName="rollerData.cx", dName="rollerData.dx")
     "Force along the axis of the roller in contact (tire friction; x tables): its deflection is the tread's at the contact"
     annotation (Placement(transformation(extent={{-70,10},{-30,50}})));
@@ -59,7 +60,12 @@ the roller axis (TMeasy curve at the load, slip of eq. 5, dynamics of eq. 2, the
 x tables and <code>cx</code>, <code>dx</code> of <code>rollerData</code>) has the
 deflection of the tread at the contact as its state: at a hand-over the entering
 roller takes the load, the slip and the deflection over from the leaving one,
-with <code>contact[i].share</code>, rather than starting undeflected. The roller
+with <code>contact[i].share</code>, rather than starting undeflected. Its nominal
+value, 1 mm (<code>axial.eNominal</code>), scales the solver's absolute tolerance:
+the deflection of a hard tread is tens of micrometres, and with the default nominal
+of 1 m a relative tolerance of 1e-6 would hold its force only to about
+<code>1e-6*cx*1 m</code> = 10 N; with 1 mm, to 0.01 N (1e-4 N at the examples'
+1e-8). The roller
 axis seen from above is the same at both ends of a sector (its angle
 <code>atan(tan(rollerAngle)/cos(beta))</code> is even in <code>beta</code>), so the
 force keeps its direction across the hand-over; the load keeps its geometric

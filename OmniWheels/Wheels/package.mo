@@ -40,13 +40,21 @@ only along the roller axis (section 2.3.2)</td>
 <tr><td><a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a></td>
 <td>roller hand-over, bumpiness, roller inertia, bearing friction and rolling
 resistance (section 2.3.1)</td>
-<td>a few states per roller and a state event at every hand-over</td></tr>
+<td>three states per roller and a state event at every hand-over; the spins of
+the rollers in contact limit the solver's steps</td></tr>
+<tr><td><a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a></td>
+<td>platforms on individual rollers: hand-over, bumpiness, per-roller loads and the
+finite-roller kinematics of section 2.3.1, with rollers that roll without spin
+inertia (the vehicle's motion is the same)</td>
+<td>2 hub states + 1 tire state and a state event at every hand-over</td></tr>
 <tr><td><a href=\"modelica://OmniWheels.Wheels.RegularWheel\">RegularWheel</a></td>
 <td>the baseline: an ordinary tire on the hub</td><td>2 hub + 2 tire states</td></tr>
 </table>
 <p>
-The two omnidirectional wheels extend
+The omnidirectional wheels extend
 <a href=\"modelica://OmniWheels.Wheels.Interfaces.PartialOmniWheel\">PartialOmniWheel</a>
+(the two individual-roller wheels through
+<a href=\"modelica://OmniWheels.Wheels.Interfaces.PartialIndividualRollerWheel\">PartialIndividualRollerWheel</a>)
 and have the same parameters <code>R</code>, <code>J</code>,
 <code>dBearing</code>, <code>rollerAngle</code>, so a model declares
 <code>replaceable SingleRollerWheel wheel constrainedby PartialOmniWheel</code>

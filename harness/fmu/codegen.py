@@ -73,6 +73,7 @@ class Variable:
     description: str = ""
     unit: str | None = None
     state_of: int | None = None  # for a derivative: the vr of its state
+    nominal: float | None = None  # for a state: its nominal value (absolute tolerance = relative x nominal)
     type: str = "Real"  # "Real", "Integer" (also enumerations), "Boolean": the FMI type it is exposed as
 
 
@@ -184,7 +185,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
     add(SOLVER_MAX_STEP, "solver", start=max_step, description="Maximum step of CVODE (> 0)", unit="s")
     state_offset = len(variables)
     for s in states:
-        add(s.name, "state", start=s.start, description=s.description or "", unit=s.unit)
+        add(s.name, "state", start=s.start, description=s.description or "", unit=s.unit, nominal=s.nominal)
     out_offset = len(variables)
     y: list[ca.MX] = []
     for k, (s, e) in enumerate(zip(states, xdot)):
@@ -353,6 +354,7 @@ def _model_info(model: str, token: str, variables: list[Variable], states, asser
     starts = ", ".join(_c_double(v.start if v.start is not None else 0.0) for v in variables)
     types = ", ".join(str(_TYPE_CODES[v.type]) for v in variables)
     names = ", ".join(_c_string(s.name) for s in states) or "0"
+    nominals = ", ".join(_c_double(s.nominal) for s in states) or "1.0"
     all_names = ", ".join(_c_string(v.name) for v in variables)
     asserts = ", ".join(f"{{{_c_string(a.message)}, {a.flag_vr}, {a.first_argument_vr}, {a.n_arguments}, "
                         f"{int(a.is_warning)}, {int(a.at_end)}}}" for a in assertions) or "{0, 0, 0, 0, 0, 0}"
@@ -367,6 +369,7 @@ def _model_info(model: str, token: str, variables: list[Variable], states, asser
 static const double ow_start_values[{len(variables)}] = {{{starts}}};
 static const unsigned char ow_types[{len(variables)}] = {{{types}}};
 static const char* const ow_state_names[] = {{{names}}};
+static const double ow_state_nominals[] = {{{nominals}}};
 static const char* const ow_names[] = {{{all_names}}};
 static const ow_assertion ow_assertions[] = {{{asserts}}};
 static const ow_residual ow_residuals[] = {{{res}}};
@@ -396,6 +399,7 @@ const ow_model_info OW_MODEL = {{
     .types = ow_types,
     .names = ow_names,
     .state_names = ow_state_names,
+    .state_nominals = ow_state_nominals,
     .n_assertions = {len(assertions)},
     .assertions = ow_assertions,
     .n_residuals = {len(residuals)},

@@ -188,6 +188,8 @@ def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
         real += _attr("derivative", index_of[v.state_of])
     if initial == "exact":
         real += _attr("start", _number(v.start or 0.0))
+    if v.nominal is not None and v.nominal != 1.0:
+        real += _attr("nominal", _number(v.nominal))
     return f"    {head}>{real}/></ScalarVariable>"
 
 
@@ -214,6 +216,8 @@ def _variable_fmi3(v: Variable) -> str:
         text += _attr("derivative", v.state_of)
     if initial == "exact":
         text += _attr("start", _number(v.start or 0.0))
+    if v.nominal is not None and v.nominal != 1.0:
+        text += _attr("nominal", _number(v.nominal))
     return f"    {text}/>"
 
 

@@ -24,11 +24,13 @@ a silently different model.
 from __future__ import annotations
 
 import itertools
+import math
 import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
 import casadi as ca
+
 import numpy as np
 
 from harness.errors import CompileError, UnsupportedConstructError
@@ -54,6 +56,7 @@ class Scalar:
     description: str | None = None
     is_output: bool = False
     state_select: str = "Default"  # Never, Avoid, Default, Prefer, Always (Modelica's StateSelect)
+    nominal: float = 1.0  # |nominal| attribute (at the parameters' defaults): scales a state's absolute tolerance
 
 
 @dataclass
@@ -452,7 +455,36 @@ class _Translator(Builtins):
                 v = value[idx] if isinstance(value, np.ndarray) and value.shape == shape else (
                     value.flat[0] if isinstance(value, np.ndarray) else value)
                 self.set_start(self.flat.scalars.get(ename) or self.flat.discrete[ename], v)
+        self.nominal_values()
         self.initial_discrete_values()
+
+    def nominal_values(self) -> None:
+        """The ``nominal`` attributes of the Real unknowns, as numbers at the parameters' defaults.
+
+        A solver scales a state's absolute tolerance with it (FMI: the relative
+        tolerance times the nominal); a non-positive or non-finite value keeps 1.
+        """
+        params = [p.symbol for p in self.flat.of_role("parameter")]
+        defaults = ca.DM([p.start for p in self.flat.of_role("parameter")])
+        for var in self.variables:
+            node = var["attributes"].get("nominal")
+            if node is None or var["role"] in ("parameter", "constant"):
+                continue
+            value = self.eval(node, {})
+            shape = self.shape(var)
+            for idx, ename in self.element_names(var["name"], shape):
+                scalar = self.flat.scalars.get(ename)
+                if scalar is None:
+                    continue
+                v = value[idx] if isinstance(value, np.ndarray) and value.shape == shape else (
+                    value.flat[0] if isinstance(value, np.ndarray) else value)
+                if not _is_num(v):
+                    expr = _mx(v)
+                    v = float(ca.evalf(ca.substitute(expr, ca.vertcat(*params), defaults))) if params \
+                        else float(ca.evalf(expr))
+                v = abs(float(v))
+                if v > 0 and math.isfinite(v):
+                    scalar.nominal = v
 
     def initial_discrete_values(self) -> None:
         """``initial equation d = <expr>`` of a discrete variable: its value at the start (expr of parameters)."""

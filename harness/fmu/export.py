@@ -125,7 +125,8 @@ def build_dae_builder(em: ExplicitModel, identifier: str) -> tuple[ca.DaeBuilder
     for s in flat.of_role("parameter"):
         dae.add(s.name, "parameter", "tunable", s.symbol, {"start": s.start, **meta(s)})
     for s in flat.of_role("state"):
-        dae.add(s.name, "output" if s.is_output else "local", "continuous", s.symbol, {"start": s.start, **meta(s)})
+        dae.add(s.name, "output" if s.is_output else "local", "continuous", s.symbol,
+                {"start": s.start, "nominal": s.nominal, **meta(s)})
     for s in flat.of_role("algebraic", "alias", "dependent"):
         dae.add(s.name, "output", "continuous", s.symbol, meta(s))
 

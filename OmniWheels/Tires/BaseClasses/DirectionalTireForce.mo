@@ -17,6 +17,9 @@ model DirectionalTireForce
     annotation (Dialog(group="First-order dynamics"));
   parameter Units.Velocity vNum = 0.01 "v_num of eq. (5) (> 0)"
     annotation (Dialog(group="Slip"));
+  parameter Units.Length eNominal = 1
+    "Nominal value of the deflection state (the solver's absolute tolerance scales with it; > 0)"
+    annotation (Dialog(tab="Advanced"));
   parameter String name = "data.x" "Name of the tables in messages";
   parameter String cName = "c" "Name of c in messages";
   parameter String dName = "d" "Name of d in messages";
@@ -38,7 +41,7 @@ model DirectionalTireForce
     name=name) "Curve at the load"
     annotation (Placement(transformation(extent={{-60,-20},{-20,20}})));
   OmniWheels.Tires.BaseClasses.FirstOrderDeflection deflection(
-    c=c, d=d, cName=cName, dName=dName) "First-order dynamics"
+    c=c, d=d, eNominal=eNominal, cName=cName, dName=dName) "First-order dynamics"
     annotation (Placement(transformation(extent={{20,-20},{60,20}})));
 
 equation

@@ -4,6 +4,9 @@ model FirstOrderDeflection "First-order tire dynamics of eq. (2) in one directio
     annotation (Dialog(group="First-order dynamics"));
   parameter Units.TranslationalDampingConstant d "Tire damping in this direction (>= 0)"
     annotation (Dialog(group="First-order dynamics"));
+  parameter Units.Length eNominal = 1
+    "Size of the deflection a solver scales its absolute tolerance with (its nominal value, > 0); about the deflection at the nominal load"
+    annotation (Dialog(tab="Advanced"));
   parameter String cName = "c" "Name of c in messages, e.g. \"data.cx\"";
   parameter String dName = "d" "Name of d in messages, e.g. \"data.dx\"";
 
@@ -11,7 +14,7 @@ model FirstOrderDeflection "First-order tire dynamics of eq. (2) in one directio
     "Slip velocity of the contact point in this direction (set by the enclosing model)";
   input Units.TranslationalDampingConstant k
     "Secant of the steady-state force against the slip velocity, -F_steady/vSlip (>= 0; set by the enclosing model)";
-  Units.Length e(start=0, fixed=true)
+  Units.Length e(start=0, fixed=true, nominal=eNominal)
     "Tire deflection (state); the force on the wheel is c*e + d*der(e)"
     annotation (Dialog(group="Initialization", showStartAttribute=true));
   Units.Velocity de "Deflection rate (= der(e))";

@@ -628,7 +628,7 @@ ow_status ow_get_event_indicators(ow_instance* inst, double z[], size_t n) {
 
 ow_status ow_get_nominals(ow_instance* inst, double nominals[], size_t n) {
     (void)inst;
-    for (size_t i = 0; i < n; i++) nominals[i] = 1.0;
+    for (size_t i = 0; i < n; i++) nominals[i] = (int)i < M.n_states ? M.state_nominals[i] : 1.0;
     return OW_OK;
 }
 
@@ -814,8 +814,8 @@ static ow_status start_solver(ow_instance* inst) {
     ow_use_vector_kernels((N_Vector)inst->y);
     ow_use_vector_kernels((N_Vector)inst->abstol);
     load_y(inst);
-    /* Absolute tolerance = relative tolerance x nominal (1), as fmpy's CVode loop has it. */
-    N_VConst(inst->tolerance, (N_Vector)inst->abstol);
+    /* Absolute tolerance = relative tolerance x nominal, as fmpy's CVode loop has it. */
+    for (int i = 0; i < nx; i++) N_VGetArrayPointer((N_Vector)inst->abstol)[i] = inst->tolerance * M.state_nominals[i];
     inst->solver_message[0] = 0;
     int flag = CVodeSetErrHandlerFn(inst->cvode, solver_error, inst);
     if (flag >= 0) flag = CVodeInit(inst->cvode, rhs, inst->t, (N_Vector)inst->y);

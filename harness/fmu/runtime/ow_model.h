@@ -76,6 +76,7 @@ typedef struct {
     const unsigned char* types;   /* OW_TYPE_* of every vr below n_real */
     const char* const* names;     /* name of every vr below n_real */
     const char* const* state_names;
+    const double* state_nominals;  /* nominal of every state: its absolute tolerance is the relative one times it */
     int n_assertions;
     const ow_assertion* assertions;
     int n_residuals;
