@@ -244,3 +244,42 @@ def test_construct_matches_its_closed_form_on_the_cs_route(case, constructs_file
                     start_values=case.params, events=events, model=case.model)
     counts = SimpleNamespace(states=int(info.counts["states"]), event_indicators=int(info.counts["event_indicators"]))
     case.check(r, events.times, counts)
+
+
+# --- the nominal attribute scales the absolute tolerance ------------------------------------------
+
+SMALL = """
+package Small
+  model Decay "x(t) = 1e-6*exp(-t), its nominal saying how small it is"
+    Real x(start=1e-6, fixed=true, nominal=1e-6);
+  equation
+    der(x) = -x;
+    annotation(experiment(StopTime=3, Interval=0.01, Tolerance=1e-4));
+  end Decay;
+  model DecayWithoutNominal "the same without a nominal (1)"
+    Real x(start=1e-6, fixed=true);
+  equation
+    der(x) = -x;
+    annotation(experiment(StopTime=3, Interval=0.01, Tolerance=1e-4));
+  end DecayWithoutNominal;
+end Small;
+"""
+
+
+@pytest.mark.parametrize("route", ["fmu", "cs"])
+def test_the_nominal_attribute_scales_the_absolute_tolerance(route: str, write_mo) -> None:
+    """With an absolute tolerance of rtol x 1 a state of 1e-6 is hardly controlled; with its nominal
+    1e-6 it follows exp(-t) to about the relative tolerance. Both FMU routes honour it, and the
+    compiled FMUs declare it in their model description."""
+    from harness.simulate import simulate_model
+
+    path = write_mo("Small", SMALL)
+    errors = {}
+    for model in ("Small.Decay", "Small.DecayWithoutNominal"):
+        run = simulate_model_cs if route == "cs" else simulate_model
+        r = run(model, library_file=path)
+        errors[model] = np.max(np.abs(r["x"] - 1e-6 * np.exp(-r.time))) / 1e-6
+    assert errors["Small.Decay"] < 1e-3
+    assert errors["Small.DecayWithoutNominal"] > 10 * errors["Small.Decay"]
+    md = fmpy.read_model_description(str(build_compiled("Small.Decay", library_file=path).fmu("3.0")))
+    assert float({v.name: v.nominal for v in md.modelVariables}["x"]) == 1e-6
