@@ -36,8 +36,11 @@ from harness.fmu.export import RESOURCE, ExportOptions, cache_key, model_identif
 RUNTIME = Path(__file__).parent / "runtime"
 VERSIONS = ("2.0", "3.0")
 _PLATFORM_DIR = {"2.0": "linux64", "3.0": "x86_64-linux"}
-# -O1 compiles the large generated files about twice as fast as -O2 and runs them within a few per cent.
-MODEL_CFLAGS = ["-O1", "-fPIC", "-fvisibility=hidden", "-DCASADI_SYMBOL_EXPORT=", "-w"]
+# -O1 compiles the large generated files about twice as fast as -O2 and runs them within a few per cent;
+# a generated file below SMALL_SOURCE characters (those of the single-roller platforms, whose FMUs run
+# about 8% faster at -O2) compiles in seconds either way and gets -O2.
+MODEL_CFLAGS = ["-fPIC", "-fvisibility=hidden", "-DCASADI_SYMBOL_EXPORT=", "-w"]
+SMALL_SOURCE = 600_000
 RUNTIME_CFLAGS = ["-O2", "-fPIC", "-fvisibility=hidden", "-std=c99", "-Wall", "-Wextra", "-Wno-unused-parameter"]
 
 
@@ -115,7 +118,9 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
     includes = ["-I", str(RUNTIME), "-I", str(sun.include), "-I", str(fmi_headers)]
     try:
         # The generated Jacobian and the rest of the model (the long parts) side by side, then the runtime.
-        jobs = [subprocess.Popen(["gcc", *MODEL_CFLAGS, *includes, "-c", f"{unit}.c", "-o", f"{unit}.o"], cwd=work,
+        sizes = {"jac": len(code.jac_source), "model": len(code.c_source)}
+        jobs = [subprocess.Popen(["gcc", "-O2" if sizes[unit] < SMALL_SOURCE else "-O1", *MODEL_CFLAGS, *includes,
+                                  "-c", f"{unit}.c", "-o", f"{unit}.o"], cwd=work,
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
                 for unit in ("jac", "model")]
         for src in ("ow_core", "ow_sparse", "ow_kernels", "ow_fmi2", "ow_fmi3"):
