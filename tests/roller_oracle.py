@@ -266,3 +266,15 @@ def revolution_mean(result, name: str, case: Case, t_start: float = 1.0, revolut
     t_end = t_start + revolutions * 2 * math.pi / case.spin
     sel = (t >= t_start) & (t <= t_end)
     return float(np.trapezoid(y[sel], t[sel]) / (t[sel][-1] - t[sel][0]))
+
+
+def energy_account(time, stored, loss, event_times) -> tuple[np.ndarray, np.ndarray]:
+    """What a coasting wheel's stored energy lost since the start, and what its losses dissipated.
+
+    ``loss`` is the dissipated power at the output points; an interval that ends at an event is
+    integrated with its left (pre-event) value, the others by the trapezoid rule.
+    """
+    t = np.asarray(time)
+    ends_at_event = np.isin(np.round(t[1:], 12), np.round(np.asarray(event_times), 12))
+    steps = np.where(ends_at_event, loss[:-1], 0.5 * (loss[1:] + loss[:-1])) * np.diff(t)
+    return stored[0] - stored, np.concatenate([[0.0], np.cumsum(steps)])

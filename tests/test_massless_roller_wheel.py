@@ -16,7 +16,7 @@ from harness.errors import SimulationError
 from harness.cosim import simulate_model_cs
 from harness.simulate import EventLog, simulate_model
 from roller_oracle import (CX, CZ, DZ, HEIGHT, IRW_RIG, MECANUM, RAMP, SRW_RIG, Case, MasslessReference, R,
-                           handover_times, revolution_mean)
+                           energy_account, handover_times, revolution_mean)
 
 MASSLESS_RIG = "OmniWheels.Wheels.Examples.MasslessRollerWheelOnRig"
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs
@@ -172,11 +172,7 @@ def test_coasting_wheel_loses_energy_only_by_friction() -> None:
         # the tire at the contact (slip and carcass), the roller's bearing and rolling resistance
         loss += -g(f"fAxial[{i}]") * g(f"vSy[{i}]") + g(f"tauRoller[{i}]") * g(f"w[{i}]")
         loss += np.where(in_contact, DZ * g(f"pDot[{i}]") ** 2, 0)
-    t = np.asarray(r.time)
-    ends_at_event = np.isin(np.round(t[1:], 12), np.round(events.times, 12))
-    steps = np.where(ends_at_event, loss[:-1], 0.5 * (loss[1:] + loss[:-1])) * np.diff(t)
-    dissipated = np.concatenate([[0.0], np.cumsum(steps)])
-    lost = stored[0] - stored
+    lost, dissipated = energy_account(r.time, stored, loss, events.times)
     assert len(events.times) >= 5 and lost[-1] > 0.05 * stored[0]
     assert abs(lost[-1] - dissipated[-1]) <= 0.01 * lost[-1]
 

@@ -15,6 +15,7 @@ import pytest
 
 from harness.simulate import EventLog, simulate_model
 from harness.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
+from roller_oracle import energy_account
 
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
 REGULAR_RIG = "OmniWheels.Wheels.Examples.RegularWheelOnRig"
@@ -198,11 +199,7 @@ def test_coasting_individual_roller_wheel_energy_balance() -> None:
         loss += friction * w**2 + rolling_resistance * fz * r_roll * (r_roll * w) / (np.abs(r_roll * w) + v_num) * w
         loss += -g(f"axial[{i}].F") * g(f"vSy[{i}]") - g(f"rolling[{i}].F") * g(f"vSx[{i}]")
         loss += np.where(in_contact, dz * p_dot**2, 0)
-    t = r.time
-    ends_at_event = np.isin(np.round(t[1:], 12), np.round(events.times, 12))
-    steps = np.where(ends_at_event, loss[:-1], 0.5 * (loss[1:] + loss[:-1])) * np.diff(t)
-    dissipated = np.concatenate([[0.0], np.cumsum(steps)])
-    lost = stored[0] - stored
+    lost, dissipated = energy_account(r.time, stored, loss, events.times)
     assert len(events.times) >= 5 and lost[-1] > 0.05 * stored[0]
     assert abs(lost[-1] - dissipated[-1]) <= 0.01 * lost[-1]
 
