@@ -30,7 +30,6 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
 import casadi as ca
-
 import numpy as np
 
 from harness.errors import CompileError, UnsupportedConstructError
@@ -245,6 +244,13 @@ SAMPLE_TOLERANCE = 1e-9
 _SLOT_OPEN, _SLOT_CLOSE = "\x02", "\x03"
 
 
+def _element(value: Any, idx: tuple, shape: tuple) -> Any:
+    """Element ``idx`` of an attribute's value for an array variable of ``shape`` (a scalar value is every element's)."""
+    if isinstance(value, np.ndarray):
+        return value[idx] if value.shape == shape else value.flat[0]
+    return value
+
+
 def _array_of(items: list) -> np.ndarray:
     """The elements of an array constructor or comprehension as one array: stacked where they are
     arrays themselves, else an object array (the elements may be CasADi expressions)."""
@@ -452,9 +458,7 @@ class _Translator(Builtins):
             value = self.eval(start_node, {})
             shape = self.shape(var)
             for idx, ename in self.element_names(var["name"], shape):
-                v = value[idx] if isinstance(value, np.ndarray) and value.shape == shape else (
-                    value.flat[0] if isinstance(value, np.ndarray) else value)
-                self.set_start(self.flat.scalars.get(ename) or self.flat.discrete[ename], v)
+                self.set_start(self.flat.scalars.get(ename) or self.flat.discrete[ename], _element(value, idx, shape))
         self.nominal_values()
         self.initial_discrete_values()
 
@@ -464,8 +468,6 @@ class _Translator(Builtins):
         A solver scales a state's absolute tolerance with it (FMI: the relative
         tolerance times the nominal); a non-positive or non-finite value keeps 1.
         """
-        params = [p.symbol for p in self.flat.of_role("parameter")]
-        defaults = ca.DM([p.start for p in self.flat.of_role("parameter")])
         for var in self.variables:
             node = var["attributes"].get("nominal")
             if node is None or var["role"] in ("parameter", "constant"):
@@ -476,13 +478,7 @@ class _Translator(Builtins):
                 scalar = self.flat.scalars.get(ename)
                 if scalar is None:
                     continue
-                v = value[idx] if isinstance(value, np.ndarray) and value.shape == shape else (
-                    value.flat[0] if isinstance(value, np.ndarray) else value)
-                if not _is_num(v):
-                    expr = _mx(v)
-                    v = float(ca.evalf(ca.substitute(expr, ca.vertcat(*params), defaults))) if params \
-                        else float(ca.evalf(expr))
-                v = abs(float(v))
+                v = abs(self.at_defaults(_element(value, idx, shape)))
                 if v > 0 and math.isfinite(v):
                     scalar.nominal = v
 
@@ -506,15 +502,19 @@ class _Translator(Builtins):
             raise self.unsupported("parameters computed by initial equations (fixed = false)")
 
     def set_start(self, scalar: Scalar | Discrete, v: Value) -> None:
+        if not _is_num(v):
+            scalar.start_expr = _mx(v)
+        scalar.start = self.at_defaults(v)
+
+    def at_defaults(self, v: Value) -> float:
+        """A value as a number: an expression of the parameters evaluated at their defaults."""
         if _is_num(v):
-            scalar.start = float(v)
-        else:
-            expr = _mx(v)
-            scalar.start_expr = expr
-            params = [s.symbol for s in self.flat.of_role("parameter")]
-            values = [s.start for s in self.flat.of_role("parameter")]
-            scalar.start = float(ca.evalf(ca.substitute(expr, ca.vertcat(*params), ca.DM(values)))) if params \
-                else float(ca.evalf(expr))
+            return float(v)
+        expr = _mx(v)
+        params = [s.symbol for s in self.flat.of_role("parameter")]
+        values = [s.start for s in self.flat.of_role("parameter")]
+        return float(ca.evalf(ca.substitute(expr, ca.vertcat(*params), ca.DM(values)))) if params \
+            else float(ca.evalf(expr))
 
     def parameter_value(self, i: int) -> Value:
         if i in self.var_values:
