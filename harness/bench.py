@@ -167,10 +167,10 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
         except HarnessError as error:
             print(f"MuJoCo {model}: our build failed: {error}")
             continue
-        parameters = platforms.parameters_of(build.fmu)
         setup = platforms.setup_of(build.fmu)
         if setup.kind not in runs:
-            runs[setup.kind] = mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL)
+            runs[setup.kind] = mujoco_models.run(platforms.parameters_of(build.fmu), setup, n_rollers, MANOEUVRE,
+                                                 INTERVAL)
         run = runs[setup.kind]
         vx, vy, om = turn_while_translate(run.t)
         w = setup.geometry.inverse(vx, vy, om)

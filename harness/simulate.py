@@ -12,10 +12,10 @@ the FMU's event indicators, and every event is recorded in the result.
 from __future__ import annotations
 
 import ctypes
+import math
 import shutil
 import tempfile
 from dataclasses import dataclass, field
-import math
 from math import isclose
 from pathlib import Path
 from typing import Mapping
