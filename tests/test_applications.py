@@ -119,6 +119,10 @@ ROBUSTNESS = {
     "floor-0.5": {f"frictionScale[{i}]": 0.5 for i in range(1, 5)},
     "right-side-0.5": {"frictionScale[3]": 0.5, "frictionScale[4]": 0.5},
     "left-side-0.7-centred": {"frictionScale[1]": 0.7, "frictionScale[2]": 0.7, "rLoad[1]": 0.0, "rLoad[2]": 0.0},
+    # The README sweep's weakest stop (case 10): a light load at the rear barely swerves, so the
+    # heading error the assistant needs while the drives are at their limit weighs most.
+    "light-rear-load-floor-0.64": {"rLoad[1]": -0.43, "rLoad[2]": -0.11, "mLoad": 15.0,
+                                   **{f"frictionScale[{i}]": 0.64 for i in range(1, 5)}},
 }
 
 
@@ -137,7 +141,7 @@ def test_assistant_does_not_disturb_a_straight_stop() -> None:
 
 
 # The assistant's documented defaults: the loop's time constants and its yaw-rate gain.
-DRIVE_TIME_CONSTANT, GYRO_TIME_CONSTANT, K_YAW_RATE, K_HEADING = 0.04, 0.01, 8.0, 100.0
+DRIVE_TIME_CONSTANT, GYRO_TIME_CONSTANT, K_YAW_RATE, K_HEADING = 0.04, 0.01, 16.0, 200.0
 
 
 def _unstable(k_heading: float) -> bool:
@@ -161,7 +165,7 @@ def test_heading_gain_limit_is_the_stability_boundary_of_the_loop() -> None:
 
 
 BAD_GAINS = {
-    "heading-above-limit": ({"assistant.kHeading": 2000.0}, "kHeading = 2000 1/s is invalid: the loop is unstable"),
+    "heading-above-limit": ({"assistant.kHeading": 3000.0}, "kHeading = 3000 1/s is invalid: the loop is unstable"),
     "path-above-limit": ({"assistant.kPath": 5000.0}, "kPath = 5000 1/s is invalid: the loop is unstable"),
     "negative-yaw-rate-gain": ({"assistant.kYawRate": -1.0}, "kYawRate = -1 is invalid"),
 }

@@ -14,16 +14,16 @@ block BrakeAssistant
     annotation (Dialog(group="Layout"));
   parameter Units.Radius R = 0.1 "Wheel radius (> 0)" annotation (Dialog(group="Layout"));
 
-  parameter Real kYawRate(unit="1", min=0) = 8
+  parameter Real kYawRate(unit="1", min=0) = 16
     "Yaw-rate gain: correction of the commanded yaw rate per yaw-rate error (>= 0)"
     annotation (Dialog(group="Gains"));
-  parameter Units.Frequency kHeading(min=0) = 100
+  parameter Units.Frequency kHeading(min=0) = 200
     "Heading gain: correction of the commanded yaw rate per heading error, rad/s per rad (>= 0, below the stability limit)"
     annotation (Dialog(group="Gains"));
-  parameter Real kLateral(unit="1", min=0) = 8
+  parameter Real kLateral(unit="1", min=0) = 16
     "Lateral gain: correction of the commanded lateral velocity per lateral-velocity error (>= 0)"
     annotation (Dialog(group="Gains"));
-  parameter Units.Frequency kPath(min=0) = 100
+  parameter Units.Frequency kPath(min=0) = 200
     "Path gain: correction of the commanded lateral velocity per lateral deviation, m/s per m (>= 0, below the stability limit)"
     annotation (Dialog(group="Gains"));
   parameter Units.Time driveTimeConstant = 0.04
@@ -139,9 +139,9 @@ is not a copy of it.)
 </p>
 <h4>Parameters, defaults and stability</h4>
 <ul>
-<li><code>kYawRate</code> = 8 (1), <code>kHeading</code> = 100 1/s: yaw-rate command per
+<li><code>kYawRate</code> = 16 (1), <code>kHeading</code> = 200 1/s: yaw-rate command per
 yaw-rate error and per heading error;</li>
-<li><code>kLateral</code> = 8 (1), <code>kPath</code> = 100 1/s: lateral-velocity command per
+<li><code>kLateral</code> = 16 (1), <code>kPath</code> = 200 1/s: lateral-velocity command per
 lateral-velocity error and per lateral deviation;</li>
 <li><code>driveTimeConstant</code> = 0.04 s: how fast the platform's yaw rate and lateral
 velocity follow their commands through the drives (for the forklift's PI drives, k = 5
@@ -153,16 +153,20 @@ With the yaw rate following its command as a first-order lag <code>Td</code> and
 filter <code>Tf</code>, the closed heading loop's characteristic polynomial is
 <code>Td*Tf*s^3 + (Td + Tf)*s^2 + (1 + kYawRate)*s + kHeading</code>: by Routh-Hurwitz it is
 stable for <code>kYawRate &gt;= 0</code> and
-<code>0 &lt;= kHeading &lt; (Td + Tf)*(1 + kYawRate)/(Td*Tf)</code> (1125 1/s at the
+<code>0 &lt;= kHeading &lt; (Td + Tf)*(1 + kYawRate)/(Td*Tf)</code> (2125 1/s at the
 defaults); the path loop has the same polynomial with <code>kLateral</code> and
 <code>kPath</code>. Negative gains, or a heading or path gain at or above its limit, stop the
-simulation with an assert naming the gain. The defaults keep a margin of 11 on the limits,
+simulation with an assert naming the gain. The defaults keep a margin of 10 on the limits,
 so that slower drives or a slower IMU than assumed stay stable. Tuned on the forklift: over
 the loads, load positions and floors of the tests the heading change and the lateral
-deviation of a stop fall at least eightfold, the stopping distance grows by less than 10 %;
+deviation of a stop fall at least fourteenfold, the stopping distance grows by less than 10 %;
 over 24 sampled stops (the README's sweep: the whole load area, 0-150 kg, friction 0.5-1.0)
-the heading change of the 18 that swerve fell 2.9-33x and the stop grew by 0.6-11.4 %: the
-assistant leaves 0.1-0.45&deg; of heading change, so a stop that hardly swerves gains least.
+the heading change of the 18 that swerve fell 4.9-101x, their lateral deviation 5.1-34x, and
+the stop grew by 0.1-12.3 % (above 10 % once, 121 kg at the front corner on the full floor):
+the assistant leaves 0.03-0.23&deg; of heading change, so a stop that hardly swerves gains least.
+(The gains were doubled from 8/100 after the first sweep, where a stop of 0.59&deg; kept 0.20&deg;,
+a 2.9-fold cut: a higher heading gain leaves a smaller heading error while the drives are at
+their limit, and the doubled yaw-rate gain keeps the margin on the stability limit.)
 </p>
 <h4>What a real robot needs</h4>
 <p>
