@@ -50,20 +50,14 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def cmd_build(args: argparse.Namespace) -> int:
-    from harness.fmu import build_compiled, build_fmu
+    from harness.fmu import build_compiled
     from harness.simulate import check_valid
 
-    if args.compiled:
-        compiled = build_compiled(args.model, force=args.force, library_file=args.library or None)
-        state = "cached" if compiled.cached else f"built in {compiled.seconds:.2f} s"
-        for version, fmu in compiled.fmus.items():
-            check_valid(fmu)
-            print(f"{args.model}: FMI {version} ME+CS {fmu} ({state})")
-        return 0
-    info = build_fmu(args.model, force=args.force, library_file=args.library or None)
-    check_valid(info.fmu)
-    state = "cached" if info.cached else f"built in {info.seconds:.2f} s"
-    print(f"{args.model}: {info.fmu} ({state})")
+    compiled = build_compiled(args.model, force=args.force, library_file=args.library or None)
+    state = "cached" if compiled.cached else f"built in {compiled.seconds:.2f} s"
+    for version, fmu in compiled.fmus.items():
+        check_valid(fmu)
+        print(f"{args.model}: FMI {version} ME+CS {fmu} ({state})")
     return 0
 
 
@@ -268,13 +262,11 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--library", type=Path, action="append", default=[], metavar="FILE|FOLDER",
                    help="list the models of this library of your own instead (repeatable)")
     s.set_defaults(run=cmd_list)
-    s = sub.add_parser("build", help="build the FMU of a model (cached in build/fmu-cache under a key of the "
-                                     "sources and tools; use 'export' for one FMU where you want it)")
+    s = sub.add_parser("build", help="build the FMI 2.0 and 3.0 FMUs of a model (Model Exchange and Co-Simulation, "
+                                     "CVODE inside), cached as build/fmu-cache/<MODEL>-<key>.fmi2.fmu and .fmi3.fmu "
+                                     "under a key of the sources and tools; use 'export' for one FMU where you want it")
     s.add_argument("model")
     s.add_argument("--force", action="store_true", help="rebuild even if cached")
-    s.add_argument("--compiled", action="store_true",
-                   help="build the FMI 2.0 and 3.0 FMUs with CVODE inside (Model Exchange and Co-Simulation), "
-                        "build/fmu-cache/<MODEL>-<key>.fmi2.fmu and .fmi3.fmu")
     s.add_argument("--library", type=Path, action="append", default=[], metavar="FILE|FOLDER", help=LIBRARY_HELP)
     s.set_defaults(run=cmd_build)
     s = sub.add_parser("export", help="write one compiled FMU (Model Exchange + Co-Simulation, CVODE inside) and "
@@ -288,9 +280,9 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("simulate", help="simulate a model and write its result as CSV")
     s.add_argument("model")
     s.add_argument("--route", choices=["fmu", "cs", "native", "openmodelica"], default="fmu",
-                   help="fmu: CasADi ME FMU in the harness's Python CVode loop; cs: the compiled Co-Simulation "
-                        "FMU with CVODE inside (no Python between output points); native: Rumoca's simulator; "
-                        "openmodelica: omc (where it is on PATH)")
+                   help="fmu: the FMU's Model Exchange interface in the harness's Python CVode loop; cs: its "
+                        "Co-Simulation interface with CVODE inside (no Python between output points); native: "
+                        "Rumoca's simulator; openmodelica: omc (where it is on PATH)")
     s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0", help="cs route: which compiled FMU")
     s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
     s.add_argument("--stop-time", type=float, default=None)

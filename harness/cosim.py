@@ -26,7 +26,7 @@ from fmpy import extract, read_model_description
 
 from harness.errors import SimulationError
 from harness.fmu import driver
-from harness.fmu.export import read_resource
+from harness.fmu.cache import read_resource
 from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.result import Result
 from harness.simulate import EventLog, SolverOptions

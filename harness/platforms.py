@@ -22,7 +22,6 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description
 
-from harness.fmu.export import read_resource
 from harness.kinematics import (KiwiGeometry, LayoutGeometry, MecanumGeometry, PlatformGeometry, Pose,
                                 TrackingMetrics, finite_roller_factor, integrate_pose, tracking_metrics)
 from harness.result import Result
@@ -54,15 +53,11 @@ class PlatformSetup:
 
 
 def parameters_of(fmu: Path) -> dict[str, float]:
-    """Values of the FMU's parameters (what the model was built with).
+    """Values of the FMU's parameters (what the model was built with), from its model description.
 
-    The harness's own resource holds them exactly; CasADi's model description
-    rounds start values to six digits (0.785398 for pi/4), which is too coarse
-    for an oracle, so it is only the fallback.
+    The FMUs built here write every start value to the last digit (pi/4 as
+    0.7853981633974483), as an oracle needs; calculated parameters are not listed.
     """
-    exact = (read_resource(fmu) or {}).get("parameter_defaults")
-    if exact:
-        return {name: float(value) for name, value in exact.items()}
     md = read_model_description(str(fmu))
     out: dict[str, float] = {}
     for v in md.modelVariables:

@@ -52,7 +52,7 @@ from harness.platform_report import is_platform_example_model, platform_details,
 from harness.result import Result, compare
 
 if TYPE_CHECKING:
-    from harness.fmu.export import BuildInfo
+    from harness.fmu.cache import BuildInfo
     from harness.kinematics import TrackingMetrics
     from harness.platforms import PlatformSetup
     from harness.simulate import EventLog
@@ -376,7 +376,7 @@ def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelRep
     result, is a failure.
     """
     from harness import examples
-    from harness.fmu.export import read_resource
+    from harness.fmu.cache import read_resource
 
     rep = ModelReport(model, kind="example")
     exp = native.experiment_of(model)

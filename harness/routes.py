@@ -5,12 +5,10 @@ The routes:
 ``native``
     Rumoca's own simulator (no FMU; DAEs of index one only).
 ``fmu``
-    the CasADi FMI 3.0 Model Exchange FMU in the harness's own CVode loop
-    (:mod:`harness.simulate`; Python for every right-hand side); for a model
-    with a discrete part or top-level inputs the compiled FMU's Model Exchange
-    interface.
+    the compiled FMI 3.0 FMU's Model Exchange interface in the harness's own
+    CVode loop (:mod:`harness.simulate`; Python for every right-hand side).
 ``cs``
-    the compiled FMU's Co-Simulation interface, CVODE inside
+    the same FMU's Co-Simulation interface (FMI 3.0 or 2.0), CVODE inside
     (:mod:`harness.cosim`; Python only before and after the run).
 ``openmodelica``
     omc's ``simulate`` where ``omc`` is on PATH (:mod:`harness.openmodelica`).
@@ -38,8 +36,7 @@ from harness.userlib import LibraryPaths
 ROUTES = ("native", "fmu", "cs", "openmodelica")
 DESCRIPTIONS = {
     "native": "Rumoca's own simulator",
-    "fmu": "FMI 3.0 ME FMU (CasADi's; the compiled one for a model with a discrete part or top-level inputs) in "
-           "the harness's Python CVode loop",
+    "fmu": "compiled FMI 3.0 FMU, its Model Exchange interface in the harness's Python CVode loop",
     "cs": "compiled FMU (FMI 3.0 or 2.0 Co-Simulation), CVODE inside, C output loop",
     "openmodelica": "OpenModelica's simulate (omc on PATH)",
 }

@@ -27,12 +27,8 @@ from fmpy.simulation import apply_start_values, instantiate_fmu
 from fmpy.validation import validate_fmu
 
 from harness.errors import SimulationError, ValidationError
-from harness.fmu.export import read_resource
+from harness.fmu.cache import read_resource
 from harness.result import Result
-
-# A nonlinear block whose residual stays above this after its Newton iterations is an error.
-NEWTON_RESIDUAL_LIMIT = 1e-6
-
 
 @dataclass(frozen=True)
 class SolverOptions:
@@ -62,10 +58,11 @@ class EventLog:
 
 
 class FmuLog:
-    """What an FMU logs: its error messages and the message of a terminate() that ended the run."""
+    """What an FMU logs: its error messages, its warnings and the message of a terminate() that ended the run."""
 
     def __init__(self) -> None:
         self.errors: list[str] = []
+        self.warnings: list[str] = []
         self.terminated: str | None = None
 
     def __call__(self, category: bytes | str | None, message: bytes | str | None, status: int) -> None:
@@ -75,6 +72,9 @@ class FmuLog:
         msg, cat = text(message).replace("%%", "%"), text(category)
         if cat == "logEvents" and msg.startswith("terminate() at t = "):
             self.terminated = msg
+        elif cat == "logStatusWarning":
+            # "<model>: warning at t = ...: <message>" from an FMU built here: the message from "warning" on
+            self.warnings.append(msg.split(": ", 1)[1] if ": warning at t = " in msg else msg)
         elif status >= 2:
             self.errors.append(msg)
 
@@ -180,14 +180,7 @@ def simulate_fmu(
              + [n for n in outputs if variables[n].type == "Boolean"])  # type: ignore[attr-defined]
     outputs = [n for n in outputs if n not in typed] + typed
     vrs = [variables[n].valueReference for n in outputs[:len(outputs) - len(typed)]]  # type: ignore[attr-defined]
-    # Assertion flags and Newton residual monitors are read with every sample.
-    monitors = [(variables[f"__assert_{k}"].valueReference,  # type: ignore[attr-defined]
-                 a["message"], [variables[f"__assert_{k}_{j}"].valueReference  # type: ignore[attr-defined]
-                                for j in range(a["arguments"])], a.get("level", "error"), bool(a.get("at_end")))
-                for k, a in enumerate(side.get("asserts", []))]
-    residuals = [(variables[f"__residual_{k}"].valueReference, names)  # type: ignore[attr-defined]
-                 for k, names in enumerate(side.get("residuals", []))]
-    start_values = _with_state_starts(side, dict(start_values or {}))
+    start_values = dict(start_values or {})
 
     unzipdir = tempfile.mkdtemp(prefix="omniwheels-fmu-")
     log = FmuLog()
@@ -196,7 +189,7 @@ def simulate_fmu(
         instance = _instantiate(unzipdir, md, log)
         try:
             return _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
-                        monitors, residuals, typed, variables, log)
+                        typed, variables, log)
         except SimulationError:
             raise
         except Exception as error:  # noqa: BLE001 - fmpy raises FMICallException on an FMI error status
@@ -257,27 +250,6 @@ def _derivatives_not_finite(instance, md, is_fmi3: bool, nx: int) -> str:
     names = [f"der({v.derivative.name})" for v in md.modelVariables if getattr(v, "derivative", None) is not None]
     bad = _not_finite(names if len(names) == nx else [f"der(x[{k}])" for k in range(nx)], np.frombuffer(dx, count=nx))
     return f" (not finite: {', '.join(bad)})" if bad else ""
-
-
-def _with_state_starts(side: dict, start_values: dict[str, float]) -> dict[str, float]:
-    """Add the state start values implied by changed parameters.
-
-    CasADi's FMU keeps the start values it was generated with; the exporter
-    stores the start values as a function of the parameters, evaluated here.
-    A start value given explicitly wins.
-    """
-    params = side.get("parameters", [])
-    if not side.get("start_values") or not any(p in start_values for p in params):
-        return start_values
-    import casadi as ca
-
-    fn = ca.Function.deserialize(side["start_values"])
-    md_defaults = side.get("parameter_defaults", {})
-    p = [float(start_values.get(n, md_defaults.get(n, 0.0))) for n in params]
-    x0 = np.asarray(fn(p)).ravel()
-    merged = {name: float(v) for name, v in zip(side.get("states", []), x0)}
-    merged.update(start_values)
-    return merged
 
 
 class _Counters:
@@ -425,7 +397,7 @@ class _OneSided:
 
 
 def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
-         monitors, residuals, typed, variables, log) -> Result:
+         typed, variables, log) -> Result:
     name = model or md.modelName
     notes: list[str] = []
 
@@ -478,53 +450,25 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     times: list[float] = []
     rows: list[np.ndarray] = []
 
-    get = instance.getFloat64 if is_fmi3 else instance.getReal
-    # One FMI call per sample reads the outputs, the assertion flags and the
-    # Newton residuals together, into buffers allocated once.
-    read = _Reader(instance, is_fmi3, list(vrs) + [m[0] for m in monitors] + [r[0] for r in residuals])
-    n_out, n_mon = len(vrs), len(monitors)
+    # One FMI call per sample reads the outputs, into a buffer allocated once.
+    read = _Reader(instance, is_fmi3, list(vrs))
+    n_out = len(vrs)
     int_vrs = [variables[n].valueReference for n in typed if variables[n].type in ("Integer", "Int32")]
     bool_vrs = [variables[n].valueReference for n in typed if variables[n].type == "Boolean"]
     get_int = instance.getInt32 if is_fmi3 else instance.getInteger
     real_names = outputs[:n_out]
-    worst_residual: list[float | str] = [0.0, ""]
-    warnings: list[str] = []
-    warned: set[int] = set()
 
-    def sample(t: float, end: bool = False) -> None:
-        values = read()
+    def sample(t: float) -> None:
+        row = read()
         times.append(t)
-        row = values[:n_out]
         if typed:
             row = np.concatenate([row, np.asarray(get_int(int_vrs) if int_vrs else [], dtype=float),
                                   np.asarray(instance.getBoolean(bool_vrs) if bool_vrs else [], dtype=float)])
         rows.append(row)
-        flags = values[n_out:n_out + n_mon]
-        if n_mon and np.any(flags > 0.5):
-            failed = []
-            for k, ((_, message, arg_vrs, level, at_end), flag) in enumerate(zip(monitors, flags)):
-                if flag <= 0.5 or k in warned or (at_end and not end):
-                    continue  # an assertion of 'when terminal()' holds only at the end
-                args = [f"{v:g}" for v in get(arg_vrs)] if arg_vrs else []
-                if level == "warning":
-                    warned.add(k)  # said once, at the first instant it holds
-                    warnings.append(f"warning at t = {t:.9g}: {message.format(*args)}")
-                else:
-                    failed.append(message.format(*args))
-            if failed:
-                # every assertion that fails at this instant, not just the first
-                raise SimulationError(name, "fmu", f"assertion failed at t = {t:.9g}: " + "; ".join(failed))
-        # after the assertions: a failed one (a zero mass, say) is the cause of what is not finite
         if not np.all(np.isfinite(row)):
             raise SimulationError(name, "fmu", f"not finite at t = {t:.9g}: "
                                   f"{', '.join(_not_finite(real_names, row))} (an invalid argument of sqrt, log, "
                                   "asin, ..., a division by zero, or an unstable solution)")
-        if residuals:
-            res = np.abs(values[n_out + n_mon:])
-            k = int(np.argmax(res))
-            if res[k] > float(worst_residual[0]):
-                worst_residual[:] = [float(res[k]), residuals[k][1]]
-
     t = t0
     n_grid = 0
     sample(t)
@@ -593,14 +537,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
                 raise SimulationError(name, "fmu", f"a state is not finite at t = {t:.9g}: " + ", ".join(
                     _not_finite(side_states or [f"x[{k}]" for k in range(nx)], np.frombuffer(states, count=nx))))
 
-    if float(worst_residual[0]) > NEWTON_RESIDUAL_LIMIT:
-        raise SimulationError(name, "fmu", f"the Newton iteration for {worst_residual[1]} did not converge "
-                              f"(residual {float(worst_residual[0]):.3g})")
-    if any(m[4] for m in monitors):
-        sample(times[-1], end=True)  # 'when terminal()': the assertions of the end
-        times.pop()
-        rows.pop()
-    instance.terminate()  # an FMU of the compiled route checks its 'when terminal()' assertions here
+    instance.terminate()  # the FMU checks its 'when terminal()' assertions here
     counters.bank(solver)
     data = np.asarray(rows, dtype=float)
     return Result(
@@ -609,7 +546,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         model=name,
         route="fmu",
         stats=dict(counters.values),
-        warnings=warnings + notes,
+        warnings=log.warnings + notes,
     )
 
 

@@ -155,7 +155,7 @@ def test_quoted_identifiers(route: str, defects: Path) -> None:
 
 
 def test_fmu_identifier_of_a_quoted_name_is_a_c_name() -> None:
-    from harness.fmu.export import model_identifier
+    from harness.fmu.cache import model_identifier
 
     ident = model_identifier(r"P.'a/b\\c \"x\"'")
     assert ident[0].isalpha() and "__" not in ident and all(c.isalnum() or c == "_" for c in ident)

@@ -182,17 +182,20 @@ def test_build_takes_the_library_and_caches_on_its_sources(tmp_path: Path, capsy
     for name, text in PACKAGE.items():
         (library / name).write_text(text, encoding="utf-8")
 
-    def build() -> list[str]:
+    def build() -> tuple[list[str], str]:
         assert cli.main(["build", "MyBots.Decay", "--library", str(library)]) == 0
-        return capsys.readouterr().out.split()  # MODEL: FMU (cached | built in ... s)
+        out = capsys.readouterr().out  # a line per FMI version: MODEL: FMI v ME+CS FMU (cached | built in ... s)
+        fmus = [word for word in out.split() if word.endswith(".fmu")]
+        assert len(fmus) == 2 and all(Path(f).is_file() for f in fmus)
+        return fmus, out
 
-    first = build()
+    first, _ = build()
     (library / "Decay.mo").write_text(PACKAGE["Decay.mo"].replace("tau = 0.5", "tau = 0.4"), encoding="utf-8")
-    changed = build()
-    assert changed[1] != first[1]  # a new FMU for the changed source
+    changed, _ = build()
+    assert not set(changed) & set(first)  # new FMUs for the changed source
     (library / "Decay.mo").write_text(PACKAGE["Decay.mo"], encoding="utf-8")
-    again = build()
-    assert again[1] == first[1] and "(cached)" in again
+    again, out = build()
+    assert again == first and out.count("(cached)") == 2
 
 
 # --------------------------------------------------- a robot of the user's own, on the new parts

@@ -1,19 +1,12 @@
-"""The FMU routes: Rumoca front end -> our causalisation -> FMUs.
+"""The FMU route: Rumoca front end -> our causalisation -> compiled FMUs.
 
-``build_fmu(model)`` gives the CasADi FMI 3.0 Model Exchange FMU (integrated
-by :mod:`harness.simulate`); ``build_compiled(model)`` the FMI 2.0 and 3.0
-FMUs with Model Exchange and Co-Simulation and CVODE inside
-(:mod:`harness.fmu.compiled`, run by :mod:`harness.cosim`).  Both are cached
+``build_compiled(model)`` gives the FMI 2.0 and 3.0 FMUs with Model Exchange
+and Co-Simulation and CVODE inside (:mod:`harness.fmu.compiled`): the
+``cs`` route runs their Co-Simulation interface (:mod:`harness.cosim`), the
+``fmu`` route the Model Exchange interface of the FMI 3.0 one under the
+harness's own CVode loop (:mod:`harness.simulate`), which ``build_fmu``
+returns.  One artefact serves every route and every importer; both are cached
 while neither the library sources, the options nor the tools changed.
-
-CasADi's FMUs have no discrete variables, no event iteration and no time
-events, so for a model with a discrete part (Integer, Boolean, enumeration
-or discrete Real variables, ``pre``, when-clauses other than ``reinit`` on one
-relation, ``sample``, ``initial()``, ``terminate``) and for a model with
-top-level inputs (CasADi's FMU has none) ``build_fmu`` gives the
-compiled FMI 3.0 FMU instead: its Model Exchange interface, integrated by the
-same :mod:`harness.simulate` loop.  A marker file beside the ME cache entry
-remembers that choice, so a cached build needs no compiler run.
 """
 
 from __future__ import annotations
@@ -27,8 +20,7 @@ from pathlib import Path
 from harness import frontend, locks
 from harness.fmu import sundials
 from harness.fmu.compiled import CompiledInfo, compiled_cache_key, cvode_tag, export_compiled, paths_for, read_counts
-from harness.fmu.dae import translate
-from harness.fmu.export import DEFAULT_CACHE, BuildInfo, ExportOptions, cache_key, export_model, read_resource
+from harness.fmu.cache import DEFAULT_CACHE, BuildInfo, ExportOptions, read_resource
 
 __all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE",
            "Modifiers"]
@@ -56,7 +48,7 @@ def build_fmu(
     force: bool = False,
     modifiers: Modifiers | None = None,
 ) -> BuildInfo:
-    """Build (or fetch from the cache) the FMU of ``model``.
+    """The FMI 3.0 FMU of ``model`` for the harness's Model Exchange loop (built or fetched from the cache).
 
     The experiment annotation becomes the FMU's default experiment.
     ``modifiers`` fix structural parameters (``{"nRollers": 8}``): the model is
@@ -65,38 +57,12 @@ def build_fmu(
     the binding. Errors are
     :class:`~harness.errors.HarnessError` subclasses naming the model.
     """
-    t0 = time.perf_counter()
-    exp = frontend.experiment_of(model, library_file=library_file)
-    options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
-    key = cache_key(model, frontend.source_key(model, library_file), options) + _modifier_tag(modifiers)
-    out = (cache_dir or DEFAULT_CACHE) / f"{file_stem(model)}-{key}.fmu"
-    hybrid = out.with_suffix(".compiled")  # marker: the model has a discrete part (see the module docstring)
-    with locks.exclusive(out):
-        if hybrid.exists() and not force:
-            return _as_me(build_compiled(model, library_file=library_file, cache_dir=cache_dir, modifiers=modifiers))
-        if out.exists() and not force:
-            counts = (read_resource(out) or {}).get("counts", {})
-            return BuildInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0),
-                             counts.get("states", -1), counts.get("event_indicators", -1),
-                             counts.get("nonlinear_blocks", -1))
-        return _build_me(model, library_file, cache_dir, force, modifiers, out, hybrid, options)
-
-
-def _build_me(model: str, library_file: frontend.LibraryPaths, cache_dir: Path | None, force: bool,
-              modifiers: Modifiers | None, out: Path, hybrid: Path, options: ExportOptions) -> BuildInfo:
-    dae = _dae_of(model, library_file, modifiers)
-    flat = translate(dae, model, modifiers)
-    if flat.is_hybrid():
-        info = build_compiled(model, library_file=library_file, cache_dir=cache_dir, force=force,
-                              modifiers=modifiers, dae=dae)
-        hybrid.parent.mkdir(parents=True, exist_ok=True)
-        hybrid.write_text("the ME route uses the compiled FMU of this model\n")
-        return _as_me(info)
-    return export_model(model, dae, out, options, flat=flat)
+    return _as_me(build_compiled(model, library_file=library_file, cache_dir=cache_dir, force=force,
+                                 modifiers=modifiers))
 
 
 def _as_me(info: CompiledInfo) -> BuildInfo:
-    """The compiled FMI 3.0 FMU as the ME route's build (its Model Exchange interface)."""
+    """The FMI 3.0 FMU as the ME route's build (its Model Exchange interface)."""
     c = info.counts
     return BuildInfo(info.fmu("3.0"), info.cached, float(c.get("build_seconds", info.seconds)),
                      int(c.get("states", -1)), int(c.get("event_indicators", -1)), int(c.get("nonlinear_blocks", -1)))

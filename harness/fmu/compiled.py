@@ -1,13 +1,14 @@
 """Compiled FMUs: FMI 2.0 and FMI 3.0, each Model Exchange and Co-Simulation, with CVODE inside.
 
-The same :class:`~harness.fmu.causalize.ExplicitModel` as the CasADi ME route
+The :class:`~harness.fmu.causalize.ExplicitModel` of a model
 becomes C code (:mod:`harness.fmu.codegen`), is compiled once and linked twice
 with the runtime in ``runtime/`` (one API layer per FMI version) and with
 SUNDIALS' static ``libsundials_cvode.a`` (:mod:`harness.fmu.sundials`), so the
 binaries need only libc and libm.  The model description is written here.
 
-Both FMUs are cached in ``build/fmu-cache`` under the same kind of key as the
-ME FMU, extended by the runtime's sources.
+Both FMUs are cached in ``build/fmu-cache`` under a key of the sources, the
+options and the translation (:mod:`harness.fmu.cache`), extended by the
+runtime's sources.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from harness.fmu import sundials
 from harness.fmu.causalize import causalize
 from harness.fmu.codegen import ModelCode, Variable, generate
 from harness.fmu.dae import translate
-from harness.fmu.export import RESOURCE, ExportOptions, cache_key, model_identifier
+from harness.fmu.cache import RESOURCE, ExportOptions, cache_key, model_identifier
 
 RUNTIME = Path(__file__).parent / "runtime"
 REPOSITORY_LICENSE = library.REPO_ROOT / "LICENSE"
