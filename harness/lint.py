@@ -585,6 +585,53 @@ def rule_matrix_derivative(ctx: _Context) -> Iterable[Finding]:
                                   f"der(...) = {comp.name}Inv*(...) with the inverse as a final parameter")
 
 
+# --- outer-in-array ----------------------------------------------------------------------------
+
+
+def _constructors(masked: str, start: int, end: int) -> Iterable[tuple[int, int]]:
+    """(start, end) of the outermost array constructors ``{...}`` in masked[start:end]."""
+    i = start
+    while True:
+        i = masked.find("{", i, end)
+        if i < 0:
+            return
+        close = matching_paren(masked, i)
+        yield i, close
+        i = close
+
+
+def rule_outer_in_array(ctx: _Context) -> Iterable[Finding]:
+    """``{..., world.ground.direction, ...}`` in an equation: a reference through an outer component in an array constructor.
+
+    Rumoca 0.10.2 compiles such a reference inside an array constructor of an
+    equation with the value of the inner component's default class (``cos(0)``
+    for a redeclared ground's heading), while scalar equations, bindings and
+    function arguments get the real value; OpenModelica gets it right, so the
+    two tools silently disagree. Take the value into a parameter of the class's
+    own first (``final parameter ... = world.ground.direction``).
+    """
+    for cls in ctx.classes:
+        if cls.short or cls.kind in ("function", "package", "record", "type", "connector"):
+            continue
+        outers = sorted({c.name for _, c in ctx.index.components(cls.name) if "outer" in c.prefixes})
+        if not outers:
+            continue
+        through = re.compile(r"(?<![\w.])(" + "|".join(map(re.escape, outers)) + r")(?:\.\w+)+")
+        el = ctx.index.elements(cls.name)
+        masked = el.source.masked
+        for section, s, e in el.sections:
+            if section != "equation":
+                continue
+            for start, end in _constructors(masked, s, e):
+                m = through.search(masked, start, end)
+                if m:
+                    yield ctx.finding(cls, m.start(), "outer-in-array",
+                                      f"'{m.group(0)}' inside an array constructor of an equation in "
+                                      f"{cls.short_name}: Rumoca 0.10.2 evaluates it with the inner component's "
+                                      f"default class (OpenModelica with the real one); bind it to a final "
+                                      f"parameter of {cls.short_name} and use that")
+
+
 RULES: dict[str, Callable[[_Context], Iterable[Finding]]] = {
     "documentation": rule_documentation,
     "unit": rule_unit,
@@ -597,6 +644,7 @@ RULES: dict[str, Callable[[_Context], Iterable[Finding]]] = {
     "event-condition": rule_event_condition,
     "example-signals": rule_example_signals,
     "matrix-derivative": rule_matrix_derivative,
+    "outer-in-array": rule_outer_in_array,
 }
 
 

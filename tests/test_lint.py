@@ -175,6 +175,11 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
                                 "matrix-derivative", "Part.mo"),
     "matrix_from_a_layout_times_derivative": (
         _mass_matrix(ROTATED, f"M*der(v) + {{0, 1}} = {{p.f, 1}}; {MARK}"), "matrix-derivative", "Part.mo"),
+    "outer_reference_in_an_array_constructor": (
+        {"Part.mo": GOOD["Part.mo"].replace(
+            'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
+            'annotation (Placement(transformation(extent={{-10,20},{10,40}})));').replace(
+            "p.x = x0;", f"p.x = {{q.x, x0}}*{{1, 0}}; {MARK}")}, "outer-in-array", "Part.mo"),
     "unbalanced_connector": (_replace("Pin.mo", 'flow L.Force f "Force into the component";',
                                       'L.Force f "Force, no longer a flow";'), "connector-balance", "Pin.mo:2"),
 }

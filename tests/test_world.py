@@ -110,15 +110,8 @@ def test_on_the_ramp_the_normal_loads_follow_rigid_body_statics(on_ramp: Result)
     total, front_minus_rear, left_minus_right = incline_statics(SLOPE, R)
     assert fn.sum() == pytest.approx(total, rel=0.02)
     assert fn[LEFT].sum() - fn[RIGHT].sum() == pytest.approx(left_minus_right, abs=0.02 * total / 4)
-    measured = fn[FRONT].sum() - fn[REAR].sum()
-    # The holding torques react on the chassis only through the drives' supports (issue 15).
-    holding = axle_torques(on_ramp, 2.0, 2.5).sum()
-    reaction_missing = abs(measured - (front_minus_rear + holding / L)) < abs(measured - front_minus_rear)
-    if reaction_missing:
-        assert measured == pytest.approx(front_minus_rear + holding / L, abs=0.02 * total / 4)
-        pytest.xfail(f"the drives' reactions do not reach the chassis (issue 15): front - rear = {measured:.1f} N, "
-                     f"statics {front_minus_rear:.1f} N, short by the holding moment sum(tau)/L = {holding / L:.1f} N")
-    assert measured == pytest.approx(front_minus_rear, abs=0.02 * total / 4)
+    # The holding torques react on the chassis through the drives' supports (issue 15): statics as for any body.
+    assert fn[FRONT].sum() - fn[REAR].sum() == pytest.approx(front_minus_rear, abs=0.02 * total / 4)
 
 
 def test_on_the_ramp_the_wheels_hold_the_platform(on_ramp: Result) -> None:
@@ -159,6 +152,22 @@ def test_driving_up_the_ramp_costs_the_weight_times_the_radius_plus_the_flat_los
     assert abs(at(up, "platform.vx", 4.0) - at(up, "platform.vx", 3.0)) < 0.005
     assert at(up, "platform.vx", 4.0) == pytest.approx(0.5, rel=0.05)
     assert tau_up == pytest.approx(M * G * math.sin(SLOPE) * R + tau_flat, rel=0.02)
+
+
+def test_across_the_ramp_the_uphill_wheels_carry_less_as_statics_says() -> None:
+    """Rolling at constant speed across a ramp that rises to the left: the weight's component down the ramp,
+    m*g*sin(alpha) along -y at the centre of mass's height above the contact plane, shifts load to the right."""
+    across = simulations.run(EX + "MecanumAcrossRamp")
+    fn = np.mean([normal_loads(across, t) for t in np.linspace(3.0, 4.0, 11)], axis=0)
+    total = M * G * math.cos(SLOPE)
+    left_minus_right = M * G * (CM[1] * math.cos(SLOPE) - (CM[2] + R) * math.sin(SLOPE)) / W
+    assert left_minus_right < -0.05 * total  # a clear shift to the downhill side
+    assert fn.sum() == pytest.approx(total, rel=0.02)
+    assert fn[LEFT].sum() - fn[RIGHT].sum() == pytest.approx(left_minus_right, abs=0.02 * total / 4)
+    # Every wheel's ground normal is the ramp's: tilted about world x, towards -y.
+    for i in range(1, 5):
+        normal = [at(across, f"platform.wheel[{i}].We_z[{k}]", 4.0) for k in (1, 2, 3)]
+        assert normal == pytest.approx([0.0, -math.sin(SLOPE), math.cos(SLOPE)], abs=1e-9)
 
 
 def test_across_the_ramp_the_heading_holds() -> None:

@@ -122,7 +122,7 @@ equation
       world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
       world.ground.profilePeriod, world.ground.profileWidth,
     world.ground.profileOffset);
-    nG[i, :] = {-gG[i]*cos(world.ground.direction), -gG[i]*sin(world.ground.direction), 1}/sqrt(1 + gG[i]^2);
+    nG[i, :] = {-gG[i]*cos(groundDirection), -gG[i]*sin(groundDirection), 1}/sqrt(1 + gG[i]^2);
     nPerpG[i] = sqrt(1 - (Ce_y*nG[i, :])^2);
     for k in 1:3 loop
       dDownG[i, k] = ((Ce_y*nG[i, :])*Ce_y[k] - nG[i, k])/nPerpG[i];

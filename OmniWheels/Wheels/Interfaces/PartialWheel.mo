@@ -55,6 +55,11 @@ protected
     "Rise of the ground's step, its profile at the end of the rise (0 for any other profile)";
   final parameter Units.Inertia JSafe = if J > 0 then J else 1
     "J where it is valid: an invalid J is then reported by its assert, not by a singular system";
+  // The ground's heading as a parameter of the wheel's own: Rumoca 0.10.2 evaluates
+  // cos(world.ground.direction) inside an array constructor of an equation as cos(0),
+  // whatever the redeclared ground says (a ramp across the path tilted every wheel along x).
+  final parameter Units.Angle groundDirection = world.ground.direction
+    "Heading of the ground's uphill direction and profile (world.ground.direction)";
   Real cPsi(unit="1") = cos(carrier.angles[1]);
   Real sPsi(unit="1") = sin(carrier.angles[1]);
   Real cTheta(unit="1") = cos(carrier.angles[2]);
@@ -85,7 +90,7 @@ equation
   groundCurvature = OmniWheels.Grounds.Functions.curvature(carrier.r_0[1], carrier.r_0[2], world.ground.slope, world.ground.direction,
     world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
     world.ground.profilePeriod, world.ground.profileWidth, world.ground.profileOffset);
-  We_z = {-groundSlope*cos(world.ground.direction), -groundSlope*sin(world.ground.direction), 1}
+  We_z = {-groundSlope*cos(groundDirection), -groundSlope*sin(groundDirection), 1}
     /sqrt(1 + groundSlope^2);
   We_x = cross(Ce_y, We_z)/sqrt(cross(Ce_y, We_z)*cross(Ce_y, We_z));
   We_y = cross(We_z, We_x);
@@ -97,7 +102,7 @@ equation
   // as the wheel moves along a curved profile (0 on a plane). The normal load
   // acts along it and the contact's rate is v*eN = der(h), so the contact's
   // spring stores and returns energy exactly over any ground.
-  eN = We_z - h*We_z[3]^2*groundSlope*groundCurvature*{cos(world.ground.direction), sin(world.ground.direction), 0};
+  eN = We_z - h*We_z[3]^2*groundSlope*groundCurvature*{cos(groundDirection), sin(groundDirection), 0};
   vz = v*eN;
   h = (carrier.r_0[3] - zGround)*We_z[3];
 
