@@ -29,7 +29,7 @@ from harness.fmu import driver
 from harness.fmu.cache import read_resource
 from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.result import Result
-from harness.simulate import EventLog, SolverOptions
+from harness.simulate import EventLog, SolverOptions, warning_text
 
 ROUTE = "cs"
 _EXCLUDED_KINDS = ("parameter", "calculatedParameter", "independent")
@@ -52,8 +52,7 @@ class _Log:
         elif cat == "logEvents" and text.startswith("terminate() at t = "):
             self.terminated = text
         elif cat == "logStatusWarning":
-            # "<model>: warning at t = ...: <message>", as the ME route words it
-            self.warnings.append(text.split(": ", 1)[1] if ": warning at t = " in text else text)
+            self.warnings.append(warning_text(text))
         elif status >= 2:
             self.errors.append(text)
 

@@ -57,6 +57,11 @@ class EventLog:
     times: list[float] = field(default_factory=list)
 
 
+def warning_text(message: str) -> str:
+    """A logged warning of an FMU built here, "<model>: warning at t = ...: <text>", from "warning" on."""
+    return message.split(": ", 1)[1] if ": warning at t = " in message else message
+
+
 class FmuLog:
     """What an FMU logs: its error messages, its warnings and the message of a terminate() that ended the run."""
 
@@ -73,8 +78,7 @@ class FmuLog:
         if cat == "logEvents" and msg.startswith("terminate() at t = "):
             self.terminated = msg
         elif cat == "logStatusWarning":
-            # "<model>: warning at t = ...: <message>" from an FMU built here: the message from "warning" on
-            self.warnings.append(msg.split(": ", 1)[1] if ": warning at t = " in msg else msg)
+            self.warnings.append(warning_text(msg))
         elif status >= 2:
             self.errors.append(msg)
 

@@ -36,10 +36,6 @@ def _modifier_tag(modifiers: Modifiers | None) -> str:
     return "-m" + hashlib.sha256(text.encode()).hexdigest()[:10]
 
 
-def _dae_of(model: str, library_file: frontend.LibraryPaths, modifiers: Modifiers | None) -> dict:
-    return frontend.dae(model, library_file=library_file, modifiers=modifiers)
-
-
 def build_fmu(
     model: str,
     *,
@@ -75,12 +71,8 @@ def build_compiled(
     cache_dir: Path | None = None,
     force: bool = False,
     modifiers: Modifiers | None = None,
-    dae: dict | None = None,
 ) -> CompiledInfo:
-    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu).
-
-    ``dae``: Rumoca's DAE of the model when the caller has it already.
-    """
+    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu)."""
     t0 = time.perf_counter()
     exp = frontend.experiment_of(model, library_file=library_file)
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
@@ -92,7 +84,7 @@ def build_compiled(
         if all(p.exists() for p in out.values()) and not force:
             counts = read_counts(out["3.0"])
             return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
-        return export_compiled(model, dae if dae is not None else _dae_of(model, library_file, modifiers), out,
+        return export_compiled(model, frontend.dae(model, library_file=library_file, modifiers=modifiers), out,
                                options, modifiers=modifiers,
                                description=frontend.class_description(model, library_file=library_file))
 

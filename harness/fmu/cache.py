@@ -18,9 +18,10 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
+from harness import library
+
 RESOURCE = "resources/omniwheels.json"
-REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_CACHE = REPO_ROOT / "build" / "fmu-cache"
+DEFAULT_CACHE = library.REPO_ROOT / "build" / "fmu-cache"
 
 
 @dataclass(frozen=True)

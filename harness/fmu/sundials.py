@@ -34,15 +34,14 @@ import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness import locks
+from harness import library, locks
 from harness.errors import HarnessError
 
 PACKAGE = "libsundials-dev"
 SOURCE_PACKAGE = "sundials"
 VERSION = "6.4.1"  # the headers and the runtime are written against this API
-REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_DIR = REPO_ROOT / "build" / "sundials"
-OPTIMISED_DIR = REPO_ROOT / "build" / "sundials-O2"
+DEFAULT_DIR = library.REPO_ROOT / "build" / "sundials"
+OPTIMISED_DIR = library.REPO_ROOT / "build" / "sundials-O2"
 C_FLAGS = "-O2 -fcommon"  # Debian's -fcommon, plus the optimisation its build leaves out
 BUILD_RECORD = "BUILD.json"
 _TRIPLET = "x86_64-linux-gnu"
