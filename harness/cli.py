@@ -12,6 +12,7 @@ import sys
 import time
 from pathlib import Path
 
+from harness import routes
 from harness.errors import HarnessError
 
 
@@ -72,7 +73,6 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    from harness import routes
     from harness.fmu import file_stem
 
     options = routes.Options(stop_time=args.stop_time, tolerance=args.tolerance, max_step=args.max_step,
@@ -144,7 +144,7 @@ def cmd_lint(args: argparse.Namespace) -> int:
 
 
 def cmd_draw(args: argparse.Namespace) -> int:
-    from harness.draw import write
+    from harness.svg import write
 
     layers = ("icon", "diagram") if args.layer == "both" else (args.layer,)
     for model in args.models:
@@ -279,10 +279,9 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(run=cmd_export)
     s = sub.add_parser("simulate", help="simulate a model and write its result as CSV")
     s.add_argument("model")
-    s.add_argument("--route", choices=["fmu", "cs", "native", "openmodelica"], default="fmu",
-                   help="fmu: the FMU's Model Exchange interface in the harness's Python CVode loop; cs: its "
-                        "Co-Simulation interface with CVODE inside (no Python between output points); native: "
-                        "Rumoca's simulator; openmodelica: omc (where it is on PATH)")
+    s.add_argument("--route", choices=routes.ROUTES, default=routes.DEFAULT_ROUTE,
+                   help="; ".join(f"{name}: {text}" for name, text in routes.DESCRIPTIONS.items())
+                   + f" (default: {routes.DEFAULT_ROUTE})")
     s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0", help="cs route: which compiled FMU")
     s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
     s.add_argument("--stop-time", type=float, default=None)

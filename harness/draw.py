@@ -29,7 +29,7 @@ from harness.graphics import (DEFAULT_EXTENT, Affine, Item, Layer, Point, Rectan
 from harness.mo_elements import Component, Modifier
 from harness.mo_index import LibraryIndex
 
-__all__ = ["Drawer", "Placed", "Scene", "draw", "write"]
+__all__ = ["Drawer", "Placed", "Scene", "draw"]
 
 
 _SUBSCRIPT = re.compile(r"\[[^\]]*\]")
@@ -257,19 +257,3 @@ def draw(model: str, which: str = "diagram", root: Path | None = None) -> Scene:
     library.get_class(model, root)
     drawer = Drawer(root)
     return drawer.icon(model) if which == "icon" else drawer.diagram(model)
-
-
-def write(model: str, out: Path, layers: tuple[str, ...] = ("icon", "diagram"), root: Path | None = None) -> list[Path]:
-    """Write ``<out>/<model>.<layer>.svg`` for each layer; returns the paths."""
-    from harness.svg import to_svg
-
-    library.get_class(model, root)
-    drawer = Drawer(root)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for which in layers:
-        scene = drawer.icon(model) if which == "icon" else drawer.diagram(model)
-        path = out / f"{model}.{which}.svg"
-        path.write_text(to_svg(scene, drawer.root), encoding="utf-8")
-        paths.append(path)
-    return paths

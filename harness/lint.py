@@ -600,15 +600,34 @@ def _constructors(masked: str, start: int, end: int) -> Iterable[tuple[int, int]
         i = close
 
 
-def rule_outer_in_array(ctx: _Context) -> Iterable[Finding]:
-    """``{..., world.ground.direction, ...}`` in an equation: a reference through an outer component in an array constructor.
+_FOR_TOKENS = re.compile(r"\bend\s+for\b|\bfor\b")
 
-    Rumoca 0.10.2 compiles such a reference inside an array constructor of an
-    equation with the value of the inner component's default class (``cos(0)``
-    for a redeclared ground's heading), while scalar equations, bindings and
-    function arguments get the real value; OpenModelica gets it right, so the
-    two tools silently disagree. Take the value into a parameter of the class's
-    own first (``final parameter ... = world.ground.direction``).
+
+def _for_loops(masked: str, start: int, end: int) -> Iterable[tuple[int, int]]:
+    """(start, end) of the outermost ``for ... end for`` equations in masked[start:end]."""
+    depth, opened = 0, start
+    for m in _FOR_TOKENS.finditer(masked, start, end):
+        if m.group(0) == "for":
+            if depth == 0:
+                opened = m.start()
+            depth += 1
+        elif depth:
+            depth -= 1
+            if depth == 0:
+                yield opened, m.end()
+
+
+def rule_outer_in_array(ctx: _Context) -> Iterable[Finding]:
+    """``{..., world.ground.direction, ...}`` or ``for ... world.ground.x ... end for``: a reference through an
+    outer component in an array constructor or a for-equation.
+
+    Rumoca 0.10.2 compiles such a reference inside an array constructor or a
+    for-equation with the value of the inner component's default class
+    (``cos(0)`` for a redeclared ground's heading; a periodic ground's class
+    default position, not the example's, under every roller), while scalar
+    equations and bindings get the real value; OpenModelica gets it right, so
+    the two tools silently disagree. Take the value into a parameter of the
+    class's own first (``final parameter ... = world.ground.direction``).
     """
     for cls in ctx.classes:
         if cls.short or cls.kind in ("function", "package", "record", "type", "connector"):
@@ -622,14 +641,18 @@ def rule_outer_in_array(ctx: _Context) -> Iterable[Finding]:
         for section, s, e in el.sections:
             if section != "equation":
                 continue
-            for start, end in _constructors(masked, s, e):
-                m = through.search(masked, start, end)
-                if m:
-                    yield ctx.finding(cls, m.start(), "outer-in-array",
-                                      f"'{m.group(0)}' inside an array constructor of an equation in "
-                                      f"{cls.short_name}: Rumoca 0.10.2 evaluates it with the inner component's "
-                                      f"default class (OpenModelica with the real one); bind it to a final "
-                                      f"parameter of {cls.short_name} and use that")
+            seen: set[int] = set()
+            for what, spans in (("a for-equation", _for_loops(masked, s, e)),
+                                ("an array constructor of an equation", _constructors(masked, s, e))):
+                for start, end in spans:
+                    m = through.search(masked, start, end)
+                    if m and m.start() not in seen:
+                        seen.add(m.start())
+                        yield ctx.finding(cls, m.start(), "outer-in-array",
+                                          f"'{m.group(0)}' inside {what} in {cls.short_name}: Rumoca 0.10.2 "
+                                          f"evaluates it with the inner component's default class (OpenModelica "
+                                          f"with the real one); bind it to a final parameter of "
+                                          f"{cls.short_name} and use that")
 
 
 RULES: dict[str, Callable[[_Context], Iterable[Finding]]] = {

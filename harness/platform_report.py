@@ -15,6 +15,7 @@ from pathlib import Path
 
 from harness import frontend, library
 from harness.errors import HarnessError
+from harness.model_report import FMU_ROUTE, ModelReport, animate_into, animation_lines, build_into
 from harness.platforms import PlatformSetup, evaluate, setup_of
 
 __all__ = ["EXAMPLES_PACKAGE", "is_platform_example_model", "platform_details", "platform_table", "run_platform"]
@@ -33,13 +34,12 @@ def run_platform(model: str, out_dir: Path, tolerance: float | None):
     """Build, simulate (the demo's FMU route), evaluate and plot one platform example; returns its ModelReport."""
     from harness import routes
     from harness.platform_plots import plot_trajectory, plot_wheel_speeds
-    from harness.report import FMU_ROUTE, ModelReport, _build, animate_into
     from harness.simulate import EventLog
 
     rep = ModelReport(model, kind="platform")
     exp = frontend.experiment_of(model)
     rep.model_time = exp.stop_time - exp.start_time
-    info = _build(rep)
+    info = build_into(rep)
     if info is None:
         return rep
     events = EventLog()
@@ -122,8 +122,6 @@ def platform_table(reports: list, tolerance: float | None) -> list[str]:
 
 def platform_details(r) -> list[str]:
     """The section of one platform example: diagram, the two figures, animation, result file, notes, failures."""
-    from harness.report import animation_lines
-
     lines = [f"### {r.model}", ""]
     if r.diagram is not None:
         lines += [f"![diagram of {r.model.rsplit('.', 1)[-1]}]({r.diagram.name})", ""]

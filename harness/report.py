@@ -40,7 +40,6 @@ import math
 import time
 import traceback
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -48,23 +47,18 @@ import numpy as np
 
 from harness import library, native, oracles
 from harness.errors import HarnessError
+from harness.model_report import (FMU_ROUTE, VERIFICATION_PACKAGE, ModelReport, SignalError, animate_into,
+                                  animation_lines, build_into, short_name)
 from harness.platform_report import is_platform_example_model, platform_details, platform_table, run_platform
 from harness.result import Result, compare
 
 if TYPE_CHECKING:
     from harness.fmu.cache import BuildInfo
-    from harness.kinematics import TrackingMetrics
-    from harness.platforms import PlatformSetup
     from harness.simulate import EventLog
 
 __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
 
-VERIFICATION_PACKAGE = "OmniWheels.Verification"
-LIBRARY_PREFIX = "OmniWheels."
 ROUTES = ("native", "fmu")
-# The FMU column of the demo: the compiled Co-Simulation FMU (harness.routes "cs"), faster than the
-# CasADi ME FMU in the Python loop ("fmu") on every model; the ME route is checked against it by the tests.
-FMU_ROUTE = "cs"
 # csv-compare tolerance of the pass/fail tube (the Modelica Association default).
 TUBE_TOL = 2e-3
 # Points of the reference drawn inside each contact, which is shorter than an output interval.
@@ -81,54 +75,6 @@ class DemoFailed(HarnessError):
         self.failed = list(failed)
         super().__init__(f"{len(self.failed)} model(s) failed the demo: "
                          f"{', '.join(self.failed)}; see {self.report}")
-
-
-@dataclass
-class SignalError:
-    """Largest deviation of one signal: absolute, relative to the signal's peak, and where."""
-
-    signal: str
-    max_abs: float
-    max_rel: float
-    t_worst: float
-
-
-@dataclass
-class ModelReport:
-    """Everything the demo measured for one model (``kind`` "verification", "example" or "platform").
-
-    ``notes`` are remarks that are no failure (a route that cannot run the model).
-    """
-
-    model: str
-    kind: str = "verification"
-    states: int | None = None
-    event_indicators: int | None = None
-    nonlinear_blocks: int | None = None
-    build_seconds: float | None = None
-    cached: bool | None = None
-    sim_seconds: dict[str, float] = field(default_factory=dict)
-    results: dict[str, Result] = field(default_factory=dict)
-    vs_oracle: dict[str, list[SignalError]] = field(default_factory=dict)
-    vs_routes: list[SignalError] = field(default_factory=list)
-    event_errors: dict[str, str] = field(default_factory=dict)
-    failures: list[str] = field(default_factory=list)
-    notes: list[str] = field(default_factory=list)
-    model_time: float | None = None
-    plot: Path | None = None
-    diagram: Path | None = None
-    # platform examples (harness.platform_report)
-    events: int | None = None
-    integration_seconds: float | None = None  # the solver loop alone (its stats), where the route reports it
-    setup: PlatformSetup | None = None
-    metrics: TrackingMetrics | None = None
-    figures: list[Path] = field(default_factory=list)
-    animation: tuple[Path, Path] | None = None  # page and GIF of a platform or rig run (harness.animation_gif)
-
-    @property
-    def ok(self) -> bool:
-        """True when nothing failed."""
-        return not self.failures
 
 
 # --- comparisons --------------------------------------------------------------
@@ -224,22 +170,6 @@ def _dense_contact_times(contacts: list[tuple[float, float]], t0: float, t1: flo
     return t[(t >= t0) & (t <= t1)]
 
 
-def _build(rep: ModelReport) -> BuildInfo | None:
-    """Build (or fetch) the FMU of ``rep.model`` into the report; the BuildInfo, or None on failure."""
-    from harness import routes
-
-    try:
-        t = time.perf_counter()
-        info = routes.prepare(rep.model, FMU_ROUTE)
-    except HarnessError as exc:
-        rep.failures.append(f"build: {exc}")
-        return None
-    rep.build_seconds = info.seconds if info.cached else time.perf_counter() - t
-    rep.cached, rep.states = info.cached, info.states
-    rep.event_indicators, rep.nonlinear_blocks = info.event_indicators, info.nonlinear_blocks
-    return info
-
-
 def _simulate_routes(rep: ModelReport, built: bool, out_dir: Path, tolerance: float | None,
                      fmu_events: EventLog | None = None, *, native_refusal_is_note: bool = False) -> None:
     """Run both routes into the report and write their CSVs.
@@ -316,7 +246,7 @@ def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: BuildIn
 
 def _draw(rep: ModelReport, out_dir: Path) -> None:
     """Write the model's diagram to ``<out_dir>/<model>.diagram.svg``; a drawing error goes into the report."""
-    from harness.draw import write
+    from harness.svg import write
 
     try:
         rep.diagram = write(rep.model, out_dir, ("diagram",))[0]
@@ -329,7 +259,7 @@ def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> Mod
     from harness import simulate
 
     rep = ModelReport(model)
-    info = _build(rep)
+    info = build_into(rep)
     fmu_events = simulate.EventLog()
     _simulate_routes(rep, info is not None, out_dir, tolerance, fmu_events)
 
@@ -381,7 +311,7 @@ def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelRep
     rep = ModelReport(model, kind="example")
     exp = native.experiment_of(model)
     rep.model_time = exp.stop_time - exp.start_time
-    info = _build(rep)
+    info = build_into(rep)
     _simulate_routes(rep, info is not None, out_dir, tolerance, native_refusal_is_note=True)
     states = (read_resource(info.fmu) or {}).get("states", []) if info is not None else []
     signals = examples.signals_of(model, states)
@@ -404,25 +334,6 @@ def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelRep
     return rep
 
 
-def animate_into(rep: ModelReport, fmu: Path, result: Result, out_dir: Path) -> None:
-    """The animation (page and GIF) of a platform or rig run into the report; a note where it cannot be drawn."""
-    from harness.animation_gif import write_animations
-
-    try:
-        rep.animation = write_animations(rep.model, fmu, result, out_dir / "animations")
-    except HarnessError as exc:
-        rep.notes.append(f"animation: {exc}")
-
-
-def animation_lines(rep: ModelReport) -> list[str]:
-    """The report's lines of an animation: the GIF (a Markdown viewer plays it) and the link to its page."""
-    if rep.animation is None:
-        return []
-    page, gif = (path.relative_to(path.parents[1]).as_posix() for path in rep.animation)
-    return [f"![animation of {_short(rep.model)}]({gif})", "",
-            f"- animation: [`{page}`]({page}) (play, pause, time slider, speed; opens from disk)"]
-
-
 # --- the report ---------------------------------------------------------------
 
 
@@ -438,11 +349,6 @@ def _worst(errors: list[SignalError] | None) -> float | None:
     if not errors:
         return None
     return max(e.max_rel for e in errors)
-
-
-def _short(model: str) -> str:
-    """The model name without the Verification package (or the library) prefix."""
-    return model.removeprefix(VERIFICATION_PACKAGE + ".").removeprefix(LIBRARY_PREFIX)
 
 
 def _status(r: ModelReport) -> str:
@@ -494,7 +400,7 @@ def _verification_table(reports: list[ModelReport], tolerance: float | None) -> 
     ]
     for r in reports:
         lines.append(
-            f"| {_short(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
+            f"| {short_name(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
             f"| {_num(r.nonlinear_blocks, 'd')} | {_build_cell(r)} | {_num(r.sim_seconds.get('native'), '.3f')} "
             f"| {_num(r.sim_seconds.get('fmu'), '.3f')} | {_num(_worst(r.vs_oracle.get('native')), '.2e')} "
             f"| {_num(_worst(r.vs_oracle.get('fmu')), '.2e')} | {_num(_worst(r.vs_routes), '.2e')} "
@@ -520,7 +426,7 @@ def _example_table(reports: list[ModelReport], tolerance: float | None) -> list[
     ]
     for r in reports:
         lines.append(
-            f"| {_short(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
+            f"| {short_name(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
             f"| {_build_cell(r)} | {_fmu_cell(r)} | {_native_cell(r)} "
             f"| {_num(_worst(r.vs_routes), '.2e')} | {_status(r)} |"
         )
@@ -532,10 +438,10 @@ def _details(r: ModelReport) -> list[str]:
     lines = [f"### {r.model}", ""]
     if r.diagram is not None and r.plot is not None:
         lines += ["| diagram | signals |", "|:---:|:---:|",
-                  f"| ![diagram of {_short(r.model)}]({r.diagram.name}) | ![{_short(r.model)}]({r.plot.name}) |", ""]
+                  f"| ![diagram of {short_name(r.model)}]({r.diagram.name}) | ![{short_name(r.model)}]({r.plot.name}) |", ""]
     elif r.plot is not None or r.diagram is not None:
         shown = r.plot if r.plot is not None else r.diagram
-        lines += [f"![{_short(r.model)}]({shown.name})", ""]  # type: ignore[union-attr]
+        lines += [f"![{short_name(r.model)}]({shown.name})", ""]  # type: ignore[union-attr]
     if r.vs_oracle or r.vs_routes:
         lines += ["| signal | comparison | max abs error | max rel error | at t [s] |",
                   "|---|---|---:|---:|---:|"]

@@ -34,6 +34,7 @@ from harness.simulate import EventLog
 from harness.userlib import LibraryPaths
 
 ROUTES = ("native", "fmu", "cs", "openmodelica")
+DEFAULT_ROUTE = "cs"  # the compiled FMU's own CVODE: the fastest, and what the demo reports
 DESCRIPTIONS = {
     "native": "Rumoca's own simulator",
     "fmu": "compiled FMI 3.0 FMU, its Model Exchange interface in the harness's Python CVode loop",
@@ -102,7 +103,7 @@ def prepare(model: str, route: str, options: Options | None = None) -> Build:
                  int(counts.get("nonlinear_blocks", -1)))
 
 
-def simulate(model: str, route: str = "cs", options: Options | None = None, *,
+def simulate(model: str, route: str = DEFAULT_ROUTE, options: Options | None = None, *,
              events: EventLog | None = None) -> Result:
     """Simulate ``model`` on ``route``; ``events`` collects the located state events (fmu and cs routes)."""
     _check(route)
@@ -137,4 +138,4 @@ def simulate(model: str, route: str = "cs", options: Options | None = None, *,
                              version=o.fmi_version, modifiers=modifiers)
 
 
-__all__ = ["Build", "DESCRIPTIONS", "Options", "ROUTES", "prepare", "simulate"]
+__all__ = ["Build", "DEFAULT_ROUTE", "DESCRIPTIONS", "Options", "ROUTES", "prepare", "simulate"]

@@ -16,10 +16,11 @@ import html
 import math
 from pathlib import Path
 
-from harness.draw import Placed, Scene
+from harness import library
+from harness.draw import Drawer, Placed, Scene
 from harness.graphics import Affine, Bitmap, Ellipse, Line, Point, Polygon, Rectangle, Style, Text
 
-__all__ = ["STROKE_PER_MM", "to_svg"]
+__all__ = ["STROKE_PER_MM", "to_svg", "write"]
 
 STROKE_PER_MM = 2.0
 MARGIN = 10.0
@@ -305,6 +306,19 @@ class _Writer:
 
 def to_svg(scene: Scene, root: Path | None = None) -> str:
     """The SVG text of a scene; *root* is the library folder, for ``Bitmap`` files."""
-    from harness import library
-
     return _Writer(scene, root or library.LIBRARY_ROOT).document()
+
+
+def write(model: str, out: Path, layers: tuple[str, ...] = ("icon", "diagram"), root: Path | None = None) -> list[Path]:
+    """Write ``<out>/<model>.<layer>.svg`` for each layer; returns the paths."""
+    library.get_class(model, root)
+    drawer = Drawer(root)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for which in layers:
+        scene = drawer.icon(model) if which == "icon" else drawer.diagram(model)
+        path = out / f"{model}.{which}.svg"
+        path.write_text(to_svg(scene, drawer.root), encoding="utf-8")
+        paths.append(path)
+    return paths
+

@@ -133,3 +133,41 @@ def test_roller_handover_rows_hold_both_rollers(handover_run) -> None:
         assert r["wheel.fGround[3]"][right] > 0.5 * r["wheel.fGround[3]"][right + 1]
         jump = after["f_ax"][entering] - before["f_ax"][entering]
         assert abs(jump) > 1.0
+
+
+KINKS = """package UserKinks
+  model Kinks "two slopes that switch: at a time event and at a state event"
+    Real x(unit="m", start=0, fixed=true) "switches its rate at t = 0.5";
+    Real y(unit="m", start=0, fixed=true) "switches its rate where it reaches 1";
+  equation
+    der(x) = if time < 0.5 then 1 else 1000;
+    der(y) = if y < 1 then 2 else 500;
+    annotation (experiment(StopTime=0.6, Interval=0.01, Tolerance=1e-6));
+  end Kinks;
+end UserKinks;
+"""
+
+
+@pytest.mark.parametrize("route", ["fmu", "cs"])
+def test_a_relation_holds_its_branch_between_events(write_mo, route: str) -> None:
+    """The branch of an if-expression changes at its event only, as in OpenModelica and Dymola.
+
+    Between events the relation keeps the value of the last event iteration. Read live, a step
+    that straddles the switch integrates the new slope before the switch, and the state at the
+    event (interpolated back by the solver) carries it: here x(0.5) = 0.5 and the crossing of y = 1
+    at t = 0.5 would be off by the large rate after them times a fraction of the step. Closed
+    form: x = t, y = 2 t before; x = 0.5 + 1000 (t - 0.5), y = 1 + 500 (t - 0.5) after.
+    """
+    from harness import routes
+
+    events = EventLog()
+    r = routes.simulate("UserKinks.Kinks", route,
+                        routes.Options(library_file=write_mo("UserKinks", KINKS)), events=events)
+    assert events.times == pytest.approx([0.5, 0.5], abs=1e-9) or events.times == pytest.approx([0.5], abs=1e-9)
+    rows = rows_at(r, r.time[np.argmin(np.abs(r.time - 0.5))])
+    assert len(rows) == (2 if route == "fmu" else 1)  # the cs route samples the output grid only
+    np.testing.assert_allclose(r["x"][rows], 0.5, rtol=1e-9)
+    np.testing.assert_allclose(r["y"][rows], 1.0, rtol=1e-9)
+    after = r.time > 0.5 + 1e-9
+    np.testing.assert_allclose(r["x"][after], 0.5 + 1000 * (r.time[after] - 0.5), rtol=1e-7)
+    np.testing.assert_allclose(r["y"][after], 1 + 500 * (r.time[after] - 0.5), rtol=1e-7)

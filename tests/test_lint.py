@@ -180,6 +180,11 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
             'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
             'annotation (Placement(transformation(extent={{-10,20},{10,40}})));').replace(
             "p.x = x0;", f"p.x = {{q.x, x0}}*{{1, 0}}; {MARK}")}, "outer-in-array", "Part.mo"),
+    "outer_in_for": ({
+        "Part.mo": GOOD["Part.mo"].replace(
+            'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
+            'annotation (Placement(transformation(extent={{-10,20},{10,40}})));').replace(
+            "p.x = x0;", f"for i in 1:1 loop\n    p.x = x0 + 0*q.x; {MARK}\n  end for;")}, "outer-in-array", "Part.mo"),
     "unbalanced_connector": (_replace("Pin.mo", 'flow L.Force f "Force into the component";',
                                       'L.Force f "Force, no longer a flow";'), "connector-balance", "Pin.mo:2"),
 }

@@ -14,6 +14,7 @@ import pytest
 
 from harness import examples, report
 from harness.errors import SimulationError
+from harness.model_report import short_name
 
 VERIFICATION = "OmniWheels.Verification.InertiaConstantTorque"
 EXAMPLE = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
@@ -29,7 +30,7 @@ def demo(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def _table_row(text: str, model: str) -> str:
     """The table row of *model* in report.md."""
-    rows = [line for line in text.splitlines() if line.startswith(f"| {report._short(model)} |")]
+    rows = [line for line in text.splitlines() if line.startswith(f"| {short_name(model)} |")]
     assert len(rows) == 1, f"expected one table row for {model}, found {rows}"
     return rows[0]
 

@@ -267,3 +267,39 @@ def test_a_ramp_of_90_degrees_or_more_is_refused() -> None:
     with pytest.raises(SimulationError) as info:
         simulate_model(EX + "KiwiOnSlope", modifiers={"world.ground.slope": math.pi / 2}, stop_time=0.01)
     assert "slope = 90 deg is invalid: the inclination of a ground must lie in (-90, 90) deg" in str(info.value)
+
+
+JOINTS = """package UserJoints
+  model RollersOverJoints "the individual-roller wheel of the rig over grooves placed off the ground's class defaults"
+    extends OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig;
+    inner OmniWheels.World world(redeclare OmniWheels.Grounds.Periodic ground(height=-0.002, length=0.05,
+      period=0.25, position=0.33)) "Grooves 2 mm deep, 5 cm wide, every 25 cm from x = 0.33 m"
+      annotation (Placement(transformation(extent={{-90,70},{-70,90}})));
+    annotation (experiment(StopTime=1, Interval=0.001, Tolerance=1e-8));
+  end RollersOverJoints;
+end UserJoints;
+"""
+
+
+def test_every_roller_meets_the_ground_that_the_world_redeclares(write_mo) -> None:
+    """Each roller's ground height is the redeclared ground's profile at the point where the roller asks.
+
+    Oracle: the raised-cosine groove z = H (1 - cos 2 pi u)/2, u = ((s - position) mod period)/length
+    for 0 < u < 1, evaluated here at each roller's query point. Rumoca 0.10.2 compiled a reference
+    through the outer world inside the rollers' for-equation with the ground class's defaults (grooves
+    at x = 0.1 + 0.3 k, 3 mm deep) while the hub and the platform saw the example's; the wheel now
+    takes the ground's parameters into its own (lint's outer-in-array rule flags the pattern).
+    """
+    r = simulate_model("UserJoints.RollersOverJoints", library_file=write_mo("UserJoints", JOINTS))
+    height, length, period, position = -0.002, 0.05, 0.25, 0.33
+    crossed = 0
+    for i in range(1, 9):
+        s = r["wheel.carrier.r_0[1]"] + r[f"wheel.rG[{i},1]"]
+        u = np.mod(s - position, period) / length
+        expected = np.where((u > 0) & (u < 1), height * (1 - np.cos(2 * np.pi * u)) / 2, 0.0)
+        np.testing.assert_allclose(r[f"wheel.zG[{i}]"], expected, atol=1e-12)
+        crossed += int(np.any(expected < 0.5 * height))
+    assert crossed == 8  # every roller went over a groove's bottom half
+    hub = np.mod(r["wheel.carrier.r_0[1]"] - position, period) / length
+    dip = (hub > 0) & (hub < 1)
+    assert dip.any() and r["wheel.zGround"][dip].min() == pytest.approx(height, rel=1e-3)

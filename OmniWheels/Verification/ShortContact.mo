@@ -37,7 +37,7 @@ equation
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Text(extent={{-100,20},{100,4}}, textColor={64,64,64}, textString="no components: m*der(v) = F, fence of stiffness c and thickness w at x_w,"),
       Text(extent={{-100,0},{100,-16}}, textColor={64,64,64}, textString="F = -c*pen while 0 < pen < w (nested ifs; equations)")}),
-    experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=10, Interval=0.01, Tolerance=1e-9),
     Documentation(info="<html>
 <h4>Setup</h4>
 <p>

@@ -26,7 +26,7 @@ _INTEGER_PARTS = ("floor", "ceil", "integer", "div", "mod", "rem")
 
 
 class Builtins:
-    """The built-ins of :class:`harness.fmu.dae._Translator`, which supplies what they call back."""
+    """The built-ins of :class:`harness.fmu.dae.Translator`, which supplies what they call back."""
 
     unsupported: Callable[..., Exception]  # the error naming the model and the construct
     add_crossing: Callable[[Value, Value, str], None]  # registers an event indicator x - y

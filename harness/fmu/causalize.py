@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 
 from harness.errors import CompileError, UnsupportedConstructError
-from harness.fmu.dae import FlatModel, Scalar
+from harness.fmu.flat import FlatModel, Scalar
 
 NEWTON_TOLERANCE = 1e-12
 # Linear blocks up to this size are solved by Cramer's rule: plain arithmetic that

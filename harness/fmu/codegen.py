@@ -56,7 +56,8 @@ STATISTICS = ("solver.steps", "solver.rhsEvaluations", "solver.jacobianEvaluatio
               "solver.events", "solver.newtonFailures", "solver.errorTestFailures", "solver.restarts")
 NEWTON_RESIDUAL_LIMIT = 1e-6
 # FMI types of the discrete memory's kinds (enumerations are exposed as their Integer values)
-_TYPES = {"integer": "Integer", "enumeration": "Integer", "boolean": "Boolean", "terminate": "Integer"}
+_TYPES = {"integer": "Integer", "enumeration": "Integer", "boolean": "Boolean", "terminate": "Integer",
+          "relation": "Boolean"}
 _TYPE_CODES = {"Real": 0, "Integer": 1, "Boolean": 2}  # ow_model.h: OW_TYPE_*
 
 
@@ -185,7 +186,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
             type=s.type)
     discrete_offset = len(variables)
     for m in upd.memory:
-        add(m.name, "discrete" if m.kind not in ("flag", "memory", "terminate") else "internal", start=m.start,
+        add(m.name, "discrete" if m.kind not in ("flag", "memory", "terminate", "relation") else "internal", start=m.start,
             description=m.description, unit=m.unit, type=_TYPES.get(m.kind, "Real"))
     add(SOLVER_TOLERANCE, "solver", start=tolerance, description="Relative tolerance of CVODE (> 0)", unit="1")
     add(SOLVER_MAX_STEP, "solver", start=max_step, description="Maximum step of CVODE (> 0)", unit="s")

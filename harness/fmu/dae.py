@@ -33,195 +33,14 @@ import casadi as ca
 import numpy as np
 
 from harness.errors import CompileError, UnsupportedConstructError
+from harness.fmu import hybrid
 from harness.fmu.builtins import Builtins
+from harness.fmu.flat import (SAMPLE_TOLERANCE, Assertion, Branch, Discrete, FlatModel, Reinit, Scalar, ZeroCrossing)
 from harness.fmu.values import Value, depends as _depends, fold as _fold, if_else as _if_else, is_num as _is_num, \
     logic_and as _and, logic_not as _not, map_elements as _map, mx as _mx
 
 SCHEMA_VERSION = 43
 
-
-
-@dataclass
-class Scalar:
-    """One scalar variable of the flattened model."""
-
-    name: str
-    role: str  # "state", "algebraic", "input", "parameter", "dependent", "constant"; "alias" once eliminated
-    symbol: ca.MX | None
-    start: float = 0.0
-    start_expr: ca.MX | None = None  # start value that depends on parameters
-    fixed: bool = False
-    unit: str | None = None
-    description: str | None = None
-    is_output: bool = False
-    state_select: str = "Default"  # Never, Avoid, Default, Prefer, Always (Modelica's StateSelect)
-    nominal: float = 1.0  # |nominal| attribute (at the parameters' defaults): scales a state's absolute tolerance
-    type: str = "Real"  # of a top-level input: "Real", "Integer" (also enumerations) or "Boolean"
-
-
-@dataclass
-class ZeroCrossing:
-    """``expression`` changes sign where the relation ``origin`` switches."""
-
-    expression: ca.MX
-    origin: str
-
-
-@dataclass
-class Reinit:
-    """``when <condition> then reinit(state, value)``.
-
-    ``condition`` is the crossing form the CasADi route uses (the when fires as
-    it becomes negative; None when the condition is no single relation);
-    ``trigger`` indexes :attr:`FlatModel.triggers`, which the compiled route's
-    event update uses.
-    """
-
-    condition: ca.MX | None
-    state: str
-    value: ca.MX
-    trigger: int = -1
-
-
-@dataclass
-class Branch:
-    """One way a discrete variable gets its value: at every event iteration, or when a trigger fires."""
-
-    trigger: int | None  # index into FlatModel.triggers; None: an equation outside any when-clause
-    value: ca.MX
-    origin: str
-
-
-@dataclass
-class Discrete:
-    """A discrete-time variable (discrete Real, Integer, Boolean, enumeration).
-
-    ``symbol`` is its value, held between events (the continuous equations
-    read it like a parameter); ``pre`` is ``pre(name)``.  ``branches`` are in
-    priority order (``when`` before ``elsewhen``); when none is active the
-    variable keeps its value.
-    """
-
-    name: str
-    kind: str  # "real", "integer", "boolean", "enumeration"
-    symbol: ca.MX
-    pre: ca.MX
-    start: float = 0.0
-    start_expr: ca.MX | None = None
-    branches: list[Branch] = field(default_factory=list)
-    description: str | None = None
-    unit: str | None = None
-    origin: str = ""
-
-
-@dataclass
-class WhenAtom:
-    """A Boolean condition of a when-clause whose rise (false -> true) fires it."""
-
-    expression: ca.MX
-    origin: str
-    at_initial: bool = False  # holds initial(): may fire at initialisation
-
-
-@dataclass
-class Trigger:
-    """A when-clause's condition: fires when any of its atoms rises (a vector condition has several)."""
-
-    atoms: list[int]
-    origin: str
-
-
-@dataclass
-class Terminate:
-    """``when <trigger> then terminate(message)``: the simulation ends, successfully, there."""
-
-    trigger: int
-    message: str
-
-
-@dataclass
-class Assertion:
-    """``violated`` > 0.5 when the assertion fails; ``message`` has ``{k}`` for ``arguments[k]``."""
-
-    violated: ca.MX
-    message: str
-    arguments: list[ca.MX] = field(default_factory=list)
-    level: str = "error"  # "warning": reported once, the simulation goes on
-    at_end: bool = False  # in 'when terminal()': checked once, when the simulation ends
-
-
-@dataclass
-class FlatModel:
-    """The scalarised model: symbols, residual equations and event data."""
-
-    name: str
-    scalars: dict[str, Scalar] = field(default_factory=dict)
-    derivatives: dict[str, ca.MX] = field(default_factory=dict)  # state name -> der symbol
-    equations: list[ca.MX] = field(default_factory=list)
-    equation_origin: list[str] = field(default_factory=list)
-    zero_crossings: list[ZeroCrossing] = field(default_factory=list)
-    reinits: list[Reinit] = field(default_factory=list)
-    assertions: list[Assertion] = field(default_factory=list)
-    time: ca.MX = field(default_factory=lambda: ca.MX.sym("time"))
-    # The discrete half: variables, when-clause triggers and their atoms, terminate(), sample() instants.
-    discrete: dict[str, Discrete] = field(default_factory=dict)
-    triggers: list[Trigger] = field(default_factory=list)
-    atoms: list[WhenAtom] = field(default_factory=list)
-    terminates: list[Terminate] = field(default_factory=list)
-    samples: list[tuple[float, float]] = field(default_factory=list)  # (start, interval) of sample()
-    # initial() (1 during initialisation) and the event-iteration flag (1 while an event is
-    # handled: sample() is true only then); both are inputs the FMU sets.
-    initial_flag: ca.MX = field(default_factory=lambda: ca.MX.sym("__initial"))
-    event_flag: ca.MX = field(default_factory=lambda: ca.MX.sym("__event"))
-    uses_initial: bool = False
-    # (placeholder, g): dg/dt, filled in by the event update (see _Translator.right_limit)
-    rates: list[tuple[ca.MX, ca.MX]] = field(default_factory=list)
-
-    def of_role(self, *roles: str) -> list[Scalar]:
-        return [s for s in self.scalars.values() if s.role in roles]
-
-    def is_hybrid(self) -> bool:
-        """Whether the model has a discrete part beyond reinit on single relations, or top-level inputs
-        (the CasADi route's limits)."""
-        return bool(self.discrete or self.terminates or self.samples or self.uses_initial or self.of_role("input")
-                    or any(r.condition is None for r in self.reinits))
-
-    def known_symbols(self) -> list[ca.MX]:
-        """Symbols that the continuous equations read but do not determine: parameters, top-level inputs
-        (constant between the importer's settings, which the FMU treats as events) and discrete values."""
-        syms = [s.symbol for s in self.of_role("parameter", "input") if s.symbol is not None]
-        return syms + [d.symbol for d in self.discrete.values()] + [self.initial_flag, self.event_flag]
-
-    def event_expressions(self) -> list[ca.MX]:
-        """Every expression besides the equations, in the order :meth:`set_event_expressions` takes them."""
-        out: list[ca.MX] = [z.expression for z in self.zero_crossings]
-        for a in self.assertions:
-            out += [a.violated, *a.arguments]
-        for r in self.reinits:
-            out += [r.condition if r.condition is not None else ca.MX(0), r.value]
-        for d in self.discrete.values():
-            out += [b.value for b in d.branches]
-        out += [a.expression for a in self.atoms]
-        out += [g for _, g in self.rates]
-        return out
-
-    def set_event_expressions(self, values: list[ca.MX]) -> None:
-        it = iter(values)
-        for z in self.zero_crossings:
-            z.expression = next(it)
-        for a in self.assertions:
-            a.violated = next(it)
-            a.arguments = [next(it) for _ in a.arguments]
-        for r in self.reinits:
-            cond = next(it)
-            r.condition = cond if r.condition is not None else None
-            r.value = next(it)
-        for d in self.discrete.values():
-            for b in d.branches:
-                b.value = next(it)
-        for a in self.atoms:
-            a.expression = next(it)
-        self.rates = [(r, next(it)) for r, _ in self.rates]
 
 
 _BINARY: dict[str, Callable[[Any, Any], Any]] = {
@@ -240,9 +59,6 @@ _BINARY: dict[str, Callable[[Any, Any], Any]] = {
 _INPUT_TYPES = {"real": "Real", "integer": "Integer", "enumeration": "Integer", "boolean": "Boolean"}
 _RELATIONS = {"greater", "greater_equal", "less", "less_equal"}
 WHILE_LIMIT = 10_000  # iterations of a while-loop in a function that the translation unrolls
-
-# A time is an instant of sample(start, interval) when (time - start)/interval is this close to an integer.
-SAMPLE_TOLERANCE = 1e-9
 
 # Marks where a run-time String(x) goes in an assert message (control characters
 # never appear in Modelica source text).
@@ -267,7 +83,7 @@ def _array_of(items: list) -> np.ndarray:
     return arr
 
 
-class _Translator(Builtins):
+class Translator(Builtins):
     """Evaluates the node pool of one model."""
 
     def __init__(self, dae: dict[str, Any], model: str, overrides: Mapping[str, float] | None = None) -> None:
@@ -303,6 +119,7 @@ class _Translator(Builtins):
         self.pre_values: dict[int, Value] = {}  # pre() of the discrete variables
         self.string_vars: set[int] = set()  # String variables: constants, folded where they are bound
         self.crossing_keys: set[str] = set()
+        self.frozen_relations: dict[str, ca.MX] = {}  # key of a relation -> its held value (see frozen())
         self.copied_from = self._modifier_copies()
         self._building_parameters = True
         self.current_where = ""  # file:line of the equation being translated, for error messages
@@ -826,7 +643,8 @@ class _Translator(Builtins):
                 return self.matmul(a, b)
             return _map(lambda x, y: _fold(lambda p, q: p * q, x, y), a, b)
         if op in _RELATIONS:
-            if not no_event and not env.get("__in_function__"):
+            events = not no_event and not env.get("__in_function__")
+            if events:
                 _map(lambda x, y: self.add_crossing(x, y, op), a, b)
             compare = {"greater": lambda x, y: x > y, "greater_equal": lambda x, y: x >= y,
                        "less": lambda x, y: x < y, "less_equal": lambda x, y: x <= y}[op]
@@ -836,7 +654,9 @@ class _Translator(Builtins):
                 if _is_num(x) and _is_num(y):
                     return compare(x, y)
                 plain = compare(_mx(x), _mx(y))
-                return self.right_limit(plain, x, y, op) if discrete else plain
+                if discrete:
+                    return self.right_limit(plain, x, y, op)
+                return self.frozen(plain, x, y, op) if events else plain
 
             return _map(relation, a, b)
         if op in ("equal", "not_equal") and (isinstance(a, str) or isinstance(b, str)):
@@ -875,6 +695,40 @@ class _Translator(Builtins):
         rate = ca.MX.sym(f"__rate_{len(self.flat.rates)}")
         self.flat.rates.append((rate, g))
         return ca.if_else(ca.logic_and(g == 0, rate != 0), rate > 0, plain)
+
+    def frozen(self, plain: ca.MX, x: Value, y: Value, op: str) -> ca.MX:
+        """A relation of the continuous equations, held between events.
+
+        As in OpenModelica and Dymola, the branch of an if-expression changes
+        at events only: between them the relation keeps the value of the last
+        event iteration (a Boolean in the discrete memory, computed there as the
+        right limit), while its crossing function ``x - y`` tells the solver
+        where the next event is.  Read live instead, a step that straddles the
+        crossing mixes both branches, and the state the solver interpolates
+        back to the event carries the other branch's slope (the kiwi on a slope
+        was 3 % of range off at the end of its speed ramp).
+        """
+        g = _mx(_fold(lambda p, q: p - q, x, y) if op in ("greater", "greater_equal")
+                else _fold(lambda p, q: q - p, x, y))
+        fixed = {str(v) for v in self.flat.known_symbols()}
+        if all(str(v) in fixed or (self.flat.scalars.get(str(v)) is not None
+                                   and self.flat.scalars[str(v)].role in ("parameter", "dependent"))
+               for v in ca.symvar(g)):
+            return plain  # changes at events only anyway
+        strict = op in ("greater", "less")
+        key = f"{'>' if strict else '>='} {g}"
+        held = self.frozen_relations.get(key)
+        if held is not None:
+            return held
+        name = f"__relation_{len(self.frozen_relations)}"
+        symbol, pre = ca.MX.sym(name), ca.MX.sym(f"pre({name})")
+        where = self.current_where or "a relation"
+        self.flat.discrete[name] = Discrete(name, "relation", symbol, pre, 0.0,
+                                            branches=[Branch(None, self.right_limit(plain, x, y, op), where)],
+                                            description=f"{'>' if strict else '>='} 0 of the crossing at {where}"[:200],
+                                            origin=where)
+        self.frozen_relations[key] = symbol
+        return symbol
 
     def _bad(self, op: str) -> Value:
         raise self.unsupported(f"binary operator '{op}'")
@@ -1056,8 +910,6 @@ class _Translator(Builtins):
             if not instant:
                 raise self.unsupported(f"time event {event}")
             self.add_crossing(self.flat.time, instant["num"] / instant["den"], "time event")
-        from harness.fmu import hybrid
-
         hybrid.build_owners(self)
         hybrid.build_discrete_reals(self)
         if any(o.get("sampled") for o in self.s.get("clock_ownerships", [])):
@@ -1077,8 +929,6 @@ class _Translator(Builtins):
                 raise self.unsupported(construct, where=self.position(span))
 
     def string_value(self, i: int) -> str:
-        from harness.fmu import hybrid
-
         return hybrid.string_value(self, i)
 
     def where(self, body: dict[str, Any], fallback: str) -> str:
@@ -1179,8 +1029,6 @@ class _Translator(Builtins):
         return text, args
 
     def build_events(self) -> None:
-        from harness.fmu import hybrid
-
         for action in self.s["event_actions"]:
             kind, body = next(iter(action["kind"].items()))
             if kind in ("assert", "warning"):
@@ -1226,12 +1074,11 @@ def translate(dae: dict[str, Any], model: str, overrides: Mapping[str, float] | 
     ``overrides`` (the modifiers of the build, ``{"platform.wheel[1].R0": 0.04}``) replace the
     bindings of the scalar parameters they name.
     """
-    tr = _Translator(dae, model, overrides)
+    tr = Translator(dae, model, overrides)
     tr.build_variables()
     tr.build_equations()
     tr.build_events()
     return tr.flat
 
 
-__all__ = ["FlatModel", "Scalar", "ZeroCrossing", "Reinit", "Assertion", "Discrete", "Branch", "Trigger", "WhenAtom",
-           "Terminate", "translate"]
+__all__ = ["Translator", "translate"]

@@ -12,28 +12,25 @@ Rumoca 0.10.2 lowers every discrete-time equation to one of two forms:
 ``edge(b)`` and ``change(v)`` arrive already lowered to ``b and not pre(b)``
 and ``v <> pre(v)``, ``initial()`` and ``sample(start, interval)`` as
 conditions.  A when-condition ``{c1, c2}`` is an ``any_rise`` of its parts.
-Here each becomes a :class:`~harness.fmu.dae.Discrete` with its
-:class:`~harness.fmu.dae.Branch` list, and each distinct trigger a
-:class:`~harness.fmu.dae.Trigger` over :class:`~harness.fmu.dae.WhenAtom`
+Here each becomes a :class:`~harness.fmu.flat.Discrete` with its
+:class:`~harness.fmu.flat.Branch` list, and each distinct trigger a
+:class:`~harness.fmu.flat.Trigger` over :class:`~harness.fmu.flat.WhenAtom`
 (the Boolean conditions whose rise fires it).  The FMU's event update
 (:mod:`harness.fmu.update`) evaluates them.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from harness.fmu.dae import Branch, Terminate, Trigger, WhenAtom
+from harness.fmu.flat import Branch, Terminate, Translation, Trigger, WhenAtom
 from harness.fmu.values import is_num as _is_num, mx as _mx
 
-if TYPE_CHECKING:
-    from harness.fmu.dae import _Translator
 
-
-def trigger_of(tr: _Translator, c: int) -> int:
+def trigger_of(tr: Translation, c: int) -> int:
     """The :class:`Trigger` index of Rumoca's condition ``c`` used as a when-condition (cached)."""
     cache: dict[int, int] = tr.__dict__.setdefault("_triggers", {})
     if c in cache:
@@ -64,7 +61,7 @@ def trigger_of(tr: _Translator, c: int) -> int:
     return cache[c]
 
 
-def _activation(tr: _Translator, activation: Any) -> int | None:
+def _activation(tr: Translation, activation: Any) -> int | None:
     """None for an equation outside when-clauses, else the trigger index."""
     if activation == "always":
         return None
@@ -86,7 +83,7 @@ def _elements(value: Any, shape: tuple[int, ...]) -> list[Any]:
     return [arr[idx] for idx in np.ndindex(shape)]
 
 
-def _as_discrete(tr: _Translator, value: Any, kind: str, where: str) -> ca.MX:
+def _as_discrete(tr: Translation, value: Any, kind: str, where: str) -> ca.MX:
     if isinstance(value, str):
         raise tr.unsupported("a String value in a discrete equation of a non-String variable", where=where)
     if isinstance(value, np.ndarray):
@@ -96,7 +93,7 @@ def _as_discrete(tr: _Translator, value: Any, kind: str, where: str) -> ca.MX:
     return _mx(value)
 
 
-def build_owners(tr: _Translator) -> None:
+def build_owners(tr: Translation) -> None:
     """Integer, Boolean and enumeration equations (``discrete_value_owners``)."""
     for owner in tr.s.get("discrete_value_owners", []):
         where = tr.position((owner.get("provenance") or {}).get("span"))
@@ -122,7 +119,7 @@ def build_owners(tr: _Translator) -> None:
     tr.current_where = ""
 
 
-def build_discrete_reals(tr: _Translator) -> None:
+def build_discrete_reals(tr: Translation) -> None:
     """``discrete Real`` equations: residuals, each solved for the discrete variable it determines.
 
     Rumoca keeps the position of each equation's left-hand side, which names
@@ -149,13 +146,13 @@ def build_discrete_reals(tr: _Translator) -> None:
     tr.current_where = ""
 
 
-def _span_text(tr: _Translator, span: dict[str, Any] | None) -> str:
+def _span_text(tr: Translation, span: dict[str, Any] | None) -> str:
     if not span or span.get("source") not in tr.sources:
         return ""
     return " ".join(tr.sources[span["source"]][1][span["start"]:span["end"]].split())
 
 
-def _match(tr: _Translator, equations: list[tuple[ca.MX, str, int | None, str]], pres: set[str]) -> list[Any]:
+def _match(tr: Translation, equations: list[tuple[ca.MX, str, int | None, str]], pres: set[str]) -> list[Any]:
     """The discrete Real variable each equation determines (in the order of ``equations``)."""
     def candidates(r: ca.MX) -> list[Any]:
         return [tr.flat.discrete[str(v)] for v in ca.symvar(r)
@@ -186,7 +183,7 @@ def _match(tr: _Translator, equations: list[tuple[ca.MX, str, int | None, str]],
     return chosen
 
 
-def build_actions(tr: _Translator, action: dict[str, Any], kind: str, body: dict[str, Any]) -> bool:
+def build_actions(tr: Translation, action: dict[str, Any], kind: str, body: dict[str, Any]) -> bool:
     """``reinit`` and ``terminate`` of a when-clause; False for an action kind this does not handle."""
     if kind == "terminate":
         message, _ = tr.message(body["message"])
@@ -196,7 +193,7 @@ def build_actions(tr: _Translator, action: dict[str, Any], kind: str, body: dict
     return False
 
 
-def string_value(tr: _Translator, i: int) -> str:
+def string_value(tr: Translation, i: int) -> str:
     """The value of a String variable: constant, given by one equation outside when-clauses."""
     var = tr.variables[i]
     if tr.shape(var):

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 
 from harness.errors import UnsupportedConstructError
-from harness.fmu.dae import SAMPLE_TOLERANCE, FlatModel
+from harness.fmu.flat import SAMPLE_TOLERANCE, FlatModel
 
 INITIAL, EVENT = 0, 1
 
@@ -43,7 +43,7 @@ class Memory:
     """One entry of the discrete memory ``d``."""
 
     name: str
-    kind: str  # "flag", "real", "integer", "boolean", "enumeration", "memory", "terminate"
+    kind: str  # "flag", "real", "integer", "boolean", "enumeration", "relation", "memory", "terminate"
     symbol: ca.MX
     start: float = 0.0
     start_expr: ca.MX | None = None
@@ -112,6 +112,15 @@ def build(flat: FlatModel, state_names: list[str], resolve: Callable[[ca.MX], ca
         values.append(value)
 
     current = [d.symbol for d in discrete]
+    relations = [k for k, d in enumerate(discrete) if d.kind == "relation"]
+    if relations:
+        # A held relation is recomputed from the solution with the held relations (dae.py's frozen()):
+        # read in the same pass, it would chain through any loop whose equations hold it.
+        held_syms = [discrete[k].symbol for k in relations]
+        held_pres = [discrete[k].pre for k in relations]
+        new = ca.substitute([values[k] for k in relations], held_syms, held_pres)
+        for k, v in zip(relations, new):
+            values[k] = v
     if current:
         values = _settle_order(flat, discrete, values)
     rest = atoms_now + fire

@@ -4,7 +4,7 @@ model BrakeSwerveCentredLoad
   extends OmniWheels.Applications.Examples.BrakeSwerve(rLoad={0, 0, 0.4});
 
   annotation (
-    experiment(StartTime=0, StopTime=1.2, Interval=0.002, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=1.2, Interval=0.002, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 <a href=\"modelica://OmniWheels.Applications.Examples.BrakeSwerve\">BrakeSwerve</a> with the

@@ -53,7 +53,7 @@ equation
     -sin(platform.psi)*der(platform.chassis.v[1]) + cos(platform.psi)*der(platform.chassis.v[2])};
 
   annotation (
-    experiment(StartTime=0, StopTime=2.4, Interval=0.005, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=2.4, Interval=0.005, Tolerance=1e-8),
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Text(extent={{-10,-24},{30,-34}}, textColor={0,0,0}, textString="forklift")}),
     Documentation(info="<html>

@@ -14,7 +14,7 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=4, Interval=0.01, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=4, Interval=0.01, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 The ramp rises along world y, to the forklift's left, and the forklift drives

@@ -14,7 +14,7 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=2.5, Interval=0.01, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=2.5, Interval=0.01, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 The reference forklift (300 kg with its load) stands on a 10&deg; ramp that rises

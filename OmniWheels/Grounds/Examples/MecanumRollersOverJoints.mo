@@ -14,7 +14,7 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=1.5, Interval=0.005, Tolerance=1e-7),
+    experiment(StartTime=0, StopTime=1.5, Interval=0.005, Tolerance=1e-9),
     Documentation(info="<html>
 <p>
 The forklift on <a href=\"modelica://OmniWheels.Wheels.MasslessRollerWheel\">MasslessRollerWheel</a>s
@@ -28,12 +28,21 @@ the dips as a wheel drops into a joint), <code>platform.chassis.r[3]</code> (the
 heave) and <code>platform.vx</code>.
 </p>
 <p>
+On flat ground (<code>world.ground.height = 0</code>) the rollers alone make the
+loads ripple between 566 and 996 N (mean 735 N) and the heave 0.75 mm, with
+<code>platform.vx</code> within 0.495..0.499 m/s; over the joints the loads
+range over 0..1639 N, the heave 0.96 mm and <code>platform.vx</code>
+0.475..0.533 m/s (after the ramp, t &gt; 0.6 s).
+</p>
+<p>
 <strong>Known limitation:</strong> a groove 2 cm wide has a radius of curvature
-of about 7 mm, far below the rollers' profile radius; each roller asks the
-ground at one point and its normal force does not yet follow the gradient of
-its penetration (as the single-roller wheel's does), so its contact does not
-conserve energy over such a groove: here <code>platform.vx</code> overshoots to
-about 0.69 m/s and wheels leave the ground. Treat the result as qualitative.
+of about 7 mm, far below the rollers' profile radius (95 mm). Each roller asks
+the ground at one point, so it sinks to the groove's bottom (3 mm) where a real
+roller would bridge it (about 0.5 mm) and meets its far edge with a load peak:
+the momentary unloading and the 1.6 kN peaks are the contact model's, not the
+floor's. The single-point contact holds where the ground's curvature times the
+profile radius stays well below 1 (below about 0.3); treat the result over
+narrower joints as qualitative.
 </p>
 </html>"));
 end MecanumRollersOverJoints;

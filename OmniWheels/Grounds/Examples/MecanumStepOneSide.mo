@@ -14,7 +14,7 @@ equation
   connect(command.Omega, inverse.Omega) annotation (Line(points={{-59,-6},{-32,-6}}, color={0,0,127}));
 
   annotation (
-    experiment(StartTime=0, StopTime=4.5, Interval=0.005, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=4.5, Interval=0.005, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 A step of 1 cm, its edge across world x at x = 1 m, under the left wheels only

@@ -24,7 +24,7 @@ model CoastingComparison
       Text(extent={{5,30},{85,16}}, textColor={64,64,64}, textString="individual-roller wheel"),
       Text(extent={{5,-30},{85,-44}}, textColor={64,64,64}, textString="massless rollers"),
       Text(extent={{-100,-80},{100,-94}}, textColor={64,64,64}, textString="the same rig three times; two have their wheel redeclared")}),
-    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 Shows that the two omnidirectional wheels replace each other: the same rig

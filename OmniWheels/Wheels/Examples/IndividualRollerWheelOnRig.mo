@@ -22,7 +22,7 @@ equation
     annotation (Line(points={{0,-10},{0,-20},{24,-20},{24,-6},{30,-6}}, color={0,0,0}));
 
   annotation (
-    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-8),
     Documentation(info="<html>
 <p>
 An individual-roller Mecanum wheel (8 rollers, <code>rollerAngle</code> = 45&deg;)

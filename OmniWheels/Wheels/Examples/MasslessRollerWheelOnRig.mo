@@ -6,7 +6,7 @@ model MasslessRollerWheelOnRig "Individual-roller Mecanum wheel with massless ro
     annotation (Placement(transformation(extent={{30,-10},{50,10}})));
 
   annotation (
-    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-6),
+    experiment(StartTime=0, StopTime=2, Interval=0.001, Tolerance=1e-9),
     Documentation(info="<html>
 <p>
 <a href=\"modelica://OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig\">IndividualRollerWheelOnRig</a>

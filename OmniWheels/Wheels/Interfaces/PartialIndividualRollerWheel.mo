@@ -114,14 +114,14 @@ equation
     for k in 1:3 loop
       rG[i, k] = eProfile*u[i, k] + profileRadius*dDown[k];
     end for;
-    zG[i] = OmniWheels.Grounds.Functions.height(carrier.r_0[1] + rG[i, 1], carrier.r_0[2] + rG[i, 2], world.ground.slope, world.ground.direction,
-      world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
-      world.ground.profilePeriod, world.ground.profileWidth,
-    world.ground.profileOffset);
-    gG[i] = OmniWheels.Grounds.Functions.gradient(carrier.r_0[1] + rG[i, 1], carrier.r_0[2] + rG[i, 2], world.ground.slope, world.ground.direction,
-      world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
-      world.ground.profilePeriod, world.ground.profileWidth,
-    world.ground.profileOffset);
+    zG[i] = OmniWheels.Grounds.Functions.height(carrier.r_0[1] + rG[i, 1], carrier.r_0[2] + rG[i, 2], groundIncline, groundDirection,
+      groundProfile, groundProfileHeight, groundProfileLength, groundProfilePosition,
+      groundProfilePeriod, groundProfileWidth,
+    groundProfileOffset);
+    gG[i] = OmniWheels.Grounds.Functions.gradient(carrier.r_0[1] + rG[i, 1], carrier.r_0[2] + rG[i, 2], groundIncline, groundDirection,
+      groundProfile, groundProfileHeight, groundProfileLength, groundProfilePosition,
+      groundProfilePeriod, groundProfileWidth,
+    groundProfileOffset);
     nG[i, :] = {-gG[i]*cos(groundDirection), -gG[i]*sin(groundDirection), 1}/sqrt(1 + gG[i]^2);
     nPerpG[i] = sqrt(1 - (Ce_y*nG[i, :])^2);
     for k in 1:3 loop

@@ -48,18 +48,36 @@ partial model PartialWheel
     "Resultant moment of the ground forces about the wheel centre, resolved in world (set by an extending class)";
 
 protected
-  final parameter Units.Height stepRise = abs(OmniWheels.Grounds.Functions.profile(
-    world.ground.profilePosition + world.ground.profileLength, world.ground.profileOffset, 0, world.ground.profile,
-    world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition, world.ground.profilePeriod,
-    world.ground.profileWidth, world.ground.profileOffset))
-    "Rise of the ground's step, its profile at the end of the rise (0 for any other profile)";
   final parameter Units.Inertia JSafe = if J > 0 then J else 1
     "J where it is valid: an invalid J is then reported by its assert, not by a singular system";
-  // The ground's heading as a parameter of the wheel's own: Rumoca 0.10.2 evaluates
-  // cos(world.ground.direction) inside an array constructor of an equation as cos(0),
-  // whatever the redeclared ground says (a ramp across the path tilted every wheel along x).
+  // The ground's parameters as the wheel's own: Rumoca 0.10.2 evaluates a reference
+  // through the outer world inside an array constructor or a for-equation of an
+  // equation with the default class's values, whatever the redeclared ground's
+  // modifiers say (a ramp across the path tilted every wheel along x; the rollers
+  // found floor joints where the class default, not the example, puts them).
   final parameter Units.Angle groundDirection = world.ground.direction
     "Heading of the ground's uphill direction and profile (world.ground.direction)";
+  final parameter Units.Angle groundIncline = world.ground.slope
+    "Inclination of the ground's plane (world.ground.slope)";
+  final parameter Integer groundProfile = world.ground.profile
+    "Profile of the ground: 0 none, 1 step, 2 bump, 3 periodic (world.ground.profile)";
+  final parameter Units.Height groundProfileHeight = world.ground.profileHeight
+    "Rise of the ground's step, height of a bump (world.ground.profileHeight)";
+  final parameter Units.Length groundProfileLength = world.ground.profileLength
+    "Length of the ground's step rise or bump (world.ground.profileLength)";
+  final parameter Units.Position groundProfilePosition = world.ground.profilePosition
+    "Where the ground's profile starts along its heading (world.ground.profilePosition)";
+  final parameter Units.Length groundProfilePeriod = world.ground.profilePeriod
+    "Distance between the ground's periodic bumps (world.ground.profilePeriod)";
+  final parameter Units.Length groundProfileWidth = world.ground.profileWidth
+    "Extent of the ground's profile across its heading (world.ground.profileWidth)";
+  final parameter Units.Position groundProfileOffset = world.ground.profileOffset
+    "Centre of the ground's profile across its heading (world.ground.profileOffset)";
+  final parameter Units.Height stepRise = abs(OmniWheels.Grounds.Functions.profile(
+    groundProfilePosition + groundProfileLength, groundProfileOffset, 0, groundProfile,
+    groundProfileHeight, groundProfileLength, groundProfilePosition, groundProfilePeriod,
+    groundProfileWidth, groundProfileOffset))
+    "Rise of the ground's step, its profile at the end of the rise (0 for any other profile)";
   Real cPsi(unit="1") = cos(carrier.angles[1]);
   Real sPsi(unit="1") = sin(carrier.angles[1]);
   Real cTheta(unit="1") = cos(carrier.angles[2]);
@@ -81,15 +99,15 @@ equation
   Ce_z = cross(Ce_x, Ce_y);
   // W axes on the ground below the wheel centre: We_z its normal, We_x along
   // the ground and in the wheel plane.
-  zGround = OmniWheels.Grounds.Functions.height(carrier.r_0[1], carrier.r_0[2], world.ground.slope, world.ground.direction,
-    world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
-    world.ground.profilePeriod, world.ground.profileWidth, world.ground.profileOffset);
-  groundSlope = OmniWheels.Grounds.Functions.gradient(carrier.r_0[1], carrier.r_0[2], world.ground.slope, world.ground.direction,
-    world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
-    world.ground.profilePeriod, world.ground.profileWidth, world.ground.profileOffset);
-  groundCurvature = OmniWheels.Grounds.Functions.curvature(carrier.r_0[1], carrier.r_0[2], world.ground.slope, world.ground.direction,
-    world.ground.profile, world.ground.profileHeight, world.ground.profileLength, world.ground.profilePosition,
-    world.ground.profilePeriod, world.ground.profileWidth, world.ground.profileOffset);
+  zGround = OmniWheels.Grounds.Functions.height(carrier.r_0[1], carrier.r_0[2], groundIncline, groundDirection,
+    groundProfile, groundProfileHeight, groundProfileLength, groundProfilePosition,
+    groundProfilePeriod, groundProfileWidth, groundProfileOffset);
+  groundSlope = OmniWheels.Grounds.Functions.gradient(carrier.r_0[1], carrier.r_0[2], groundIncline, groundDirection,
+    groundProfile, groundProfileHeight, groundProfileLength, groundProfilePosition,
+    groundProfilePeriod, groundProfileWidth, groundProfileOffset);
+  groundCurvature = OmniWheels.Grounds.Functions.curvature(carrier.r_0[1], carrier.r_0[2], groundIncline, groundDirection,
+    groundProfile, groundProfileHeight, groundProfileLength, groundProfilePosition,
+    groundProfilePeriod, groundProfileWidth, groundProfileOffset);
   We_z = {-groundSlope*cos(groundDirection), -groundSlope*sin(groundDirection), 1}
     /sqrt(1 + groundSlope^2);
   We_x = cross(Ce_y, We_z)/sqrt(cross(Ce_y, We_z)*cross(Ce_y, We_z));
