@@ -3,7 +3,7 @@ VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
 
-.PHONY: all venv test test-openmodelica demo bench bench-smoke clean distclean
+.PHONY: all venv test test-fast test-openmodelica demo bench bench-smoke clean distclean
 
 all: test
 
@@ -22,17 +22,28 @@ PYTEST_WORKERS ?= auto
 test: $(VENV)/.installed
 	tools/system-packages
 	$(PY) -m harness lint
+	$(PY) -m ruff check harness tests
+	$(PY) -m mypy
 	$(PY) -m pytest -ra -n $(PYTEST_WORKERS) --dist loadscope -m "not openmodelica and not mujoco"
+
+# One case of each part of the physics and of each tool (tests/conftest.py FAST): minutes, not half an hour.
+test-fast: $(VENV)/.installed
+	$(PY) -m harness lint
+	$(PY) -m ruff check harness tests
+	$(PY) -m pytest -ra -n $(PYTEST_WORKERS) --dist loadscope -m "fast and not openmodelica and not mujoco"
 
 # Needs omc on PATH (docs/openmodelica.md); its tests fail, not skip, without it.
 test-openmodelica: $(VENV)/.installed
 	$(PY) -m pytest -ra -m openmodelica
 
-# The README's animation (docs/) is the demo's GIF of the forklift zigzag.
+# The README's pictures (docs/) are the demo's: the forklift zigzag's animation and trajectory, two diagrams.
 demo: $(VENV)/.installed
 	$(PY) -m harness demo --out build/demo
 	mkdir -p docs
 	cp build/demo/animations/OmniWheels.Examples.MecanumZigzag.gif docs/forklift-zigzag.gif
+	cp build/demo/OmniWheels.Examples.MecanumZigzag.trajectory.png docs/forklift-zigzag-trajectory.png
+	cp build/demo/OmniWheels.Wheels.Examples.SingleRollerWheelOnRig.diagram.svg docs/single-roller-wheel-rig.diagram.svg
+	cp build/demo/OmniWheels.Verification.PlanarSpringDamper.diagram.svg docs/planar-spring-damper.diagram.svg
 
 # The bench's extra (MuJoCo) is installed here only, never by make test.
 $(VENV)/.bench-installed: requirements-bench.txt $(VENV)/.installed

@@ -19,7 +19,8 @@ vs reference, MuJoCo's RTF and step, the ratio; ``build/bench/table.md``) and a
 profile of one run (``--profile MODEL``, default the roller forklift with
 inertia): model code and Jacobian from the runtime's counters, reading the
 outputs from a second run that records the states only, CVODE with the linear
-algebra, the root search and the outputs' evaluation as the rest.  Then the throughput of :mod:`harness.sweep` (cases per second on a
+algebra, the root search and the outputs' evaluation as the rest.  Then the throughput of
+:mod:`harness.sweep` (cases per second on a
 local Dask cluster of 1 and of 2 workers, ``--sweep-cases`` cases of
 MecanumStraight varying the load) and its overhead per case against a bare
 ``simulate_cs`` of the same FMU.  Everything goes into
@@ -45,8 +46,13 @@ from pathlib import Path
 from harness import library, platforms, routes
 from harness.cosim import simulate_cs
 from harness.errors import HarnessError
-from harness.kinematics import MecanumGeometry, finite_roller_factor, integrate_pose, tracking_metrics, \
-    turn_while_translate
+from harness.kinematics import (
+    MecanumGeometry,
+    finite_roller_factor,
+    integrate_pose,
+    tracking_metrics,
+    turn_while_translate,
+)
 from harness.simulate import SolverOptions
 from harness.sweep import END_RADIUS_SHARE, CaseSpec, platform_signals, roller_modifiers, run_case
 from harness.sweep import sweep as run_sweep
@@ -176,14 +182,15 @@ def sweep_throughput(cases: int, out: Path) -> dict:
         run_case(build.fmu, "bench", spec)
         measured.append(time.perf_counter() - t0)
     entry: dict = {"model": THROUGHPUT_MODEL, "cases": cases, "model_time": options.stop_time - options.start_time,
-                   "bare_seconds_per_case": statistics.mean(bare), "run_case_seconds_per_case": statistics.mean(measured)}
+                   "bare_seconds_per_case": statistics.mean(bare),
+                   "run_case_seconds_per_case": statistics.mean(measured)}
     for workers in (1, 2):
         folder = out / f"sweep-{workers}w"
         shutil.rmtree(folder, ignore_errors=True)
         arrivals: list[float] = []
         t0 = time.perf_counter()
         run_sweep(THROUGHPUT_MODEL, {THROUGHPUT_LOAD: loads}, out=folder, workers=workers, plots=False,
-                  progress=lambda record: arrivals.append(time.perf_counter()))
+                  progress=lambda record: arrivals.append(time.perf_counter()))  # noqa: B023 - called in this pass
         total = time.perf_counter() - t0
         steady = (len(arrivals) - 1) / (arrivals[-1] - arrivals[0]) if len(arrivals) > 1 else math.nan
         entry[f"{workers}w"] = {"cases_per_second": steady, "total_seconds": total,
@@ -194,7 +201,8 @@ def sweep_throughput(cases: int, out: Path) -> dict:
     print(f"sweep ({THROUGHPUT_MODEL.rsplit('.', 1)[-1]}, {cases} cases of {entry['model_time']:g} s): "
           f"{entry['1w']['cases_per_second']:.2f} cases/s on 1 worker, {entry['2w']['cases_per_second']:.2f} on 2 "
           f"(start-up {entry['1w']['start_up_seconds']:.1f} s / {entry['2w']['start_up_seconds']:.1f} s); bare run "
-          f"{1e3 * entry['bare_seconds_per_case']:.1f} ms, with the metrics {1e3 * entry['run_case_seconds_per_case']:.1f}"
+          f"{1e3 * entry['bare_seconds_per_case']:.1f} ms, with the metrics "
+          f"{1e3 * entry['run_case_seconds_per_case']:.1f}"
           f" ms, on 1 worker {1e3 * per_case:.1f} ms: overhead {1e3 * entry['overhead_seconds_per_case']:.1f} ms per "
           f"case ({1e3 * entry['dask_overhead_seconds_per_case']:.1f} ms of it Dask's)")
     return entry
@@ -241,7 +249,8 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
             entry["ours_position_error"] = ours.position_error
             entry["ours_position_error_plain"] = ours.position_error_plain
         out.append(entry)
-        tried = ", ".join(f"{h * 1e3:g} ms " + ("unstable" if d is None else f"{100 * d:.2f}%") for h, d in choice.tried)
+        tried = ", ".join(f"{h * 1e3:g} ms " + ("unstable" if d is None else f"{100 * d:.2f}%")
+                          for h, d in choice.tried)
         print(f"MuJoCo {model.rsplit('.', 1)[-1]} ({n_rollers} rollers, step {choice.timestep * 1e3:g} ms"
               + (", none of 2 ms or more within 1 %" if choice.below_floor else "") + f"; tried {tried}): "
               f"RTF {entry['mujoco_rtf']:.1f}; off eq. (8)/(9) {100 * entry['mujoco_position_error_plain']:.2f}%, "

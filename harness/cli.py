@@ -12,26 +12,40 @@ import sys
 import time
 from pathlib import Path
 
-from harness import routes
+from harness import om_check, routes
 from harness.errors import HarnessError
-
 
 LIBRARY_HELP = ("a library of your own that the model is in or uses: a .mo file or a package folder (repeatable); "
                 "OmniWheels stays loaded, and a top-level package named by the model is also looked for on the "
                 "MODELICAPATH (folders holding Name/package.mo or Name.mo)")
 
 
-def _params(pairs: list[str]) -> dict[str, float]:
+class UsageError(Exception):
+    """A command line that cannot be carried out as written: exit status 2, as argparse's own errors."""
+
+
+def _number(option: str, name: str, value: str) -> float:
+    try:
+        return float(value)
+    except ValueError:
+        raise UsageError(f"{option} {name}: {value!r} is not a number") from None
+
+
+def _params(pairs: list[str], start_values: list[list[str]] | None = None) -> dict[str, float]:
+    """--param NAME=VALUE and --start-value NAME VALUE (fmpy's spelling), merged."""
     out: dict[str, float] = {}
     for pair in pairs:
         name, sep, value = pair.partition("=")
         if not sep or not name:
-            raise SystemExit(f"harness: --param expects name=value, got {pair!r}")
-        try:
-            out[name.strip()] = float(value)
-        except ValueError:
-            raise SystemExit(f"harness: --param {name}: {value!r} is not a number") from None
+            raise UsageError(f"--param expects name=value, got {pair!r}")
+        out[name.strip()] = _number("--param", name, value)
+    for name, value in start_values or []:
+        out[name] = _number("--start-value", name, value)
     return out
+
+
+def _is_fmu_file(name: str) -> bool:
+    return name.endswith(".fmu") and Path(name).is_file()
 
 
 def cmd_list(args: argparse.Namespace) -> int:
@@ -62,6 +76,19 @@ def cmd_build(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_info(args: argparse.Namespace) -> int:
+    """What a master sees of a model's FMU or of a given .fmu file: interfaces, inputs, outputs, parameters."""
+    from harness.fmu import build_compiled
+    from harness.fmu.exported import describe
+
+    if _is_fmu_file(args.model):
+        fmu = Path(args.model)
+    else:
+        fmu = build_compiled(args.model, library_file=args.library or None).fmu(args.fmi_version)
+    print("\n".join(describe(fmu)))
+    return 0
+
+
 def cmd_export(args: argparse.Namespace) -> int:
     from harness.fmu.exported import describe, export_fmu
     from harness.simulate import check_valid
@@ -72,19 +99,57 @@ def cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float]):  # noqa: ANN202 - a Result
+    """A given .fmu file on the cs route (its Co-Simulation interface) or the fmu route (Model Exchange)."""
+    from fmpy import read_model_description
+
+    from harness.cosim import simulate_cs
+    from harness.simulate import SolverOptions, simulate_fmu
+
+    if args.route not in ("fmu", "cs"):
+        raise UsageError(f"an FMU file is simulated on the fmu or the cs route, not {args.route!r}")
+    fmu = Path(args.model)
+    exp = read_model_description(str(fmu)).defaultExperiment
+    start = args.start_time if args.start_time is not None else float(getattr(exp, "startTime", None) or 0.0)
+    stop = args.stop_time if args.stop_time is not None else float(getattr(exp, "stopTime", None) or start + 1.0)
+    options = SolverOptions(start_time=start, stop_time=stop,
+                            output_interval=args.output_interval or (float(exp.stepSize) if exp and exp.stepSize
+                                                                     else None),
+                            tolerance=args.tolerance or (float(exp.tolerance) if exp and exp.tolerance else 1e-6),
+                            max_step=args.max_step)
+    run = simulate_cs if args.route == "cs" else simulate_fmu
+    return run(fmu, options, start_values=params, outputs=args.output_variables, model=fmu.stem)
+
+
 def cmd_simulate(args: argparse.Namespace) -> int:
     from harness.fmu import file_stem
 
-    options = routes.Options(stop_time=args.stop_time, tolerance=args.tolerance, max_step=args.max_step,
-                             params=_params(args.param), fmi_version=args.fmi_version,
-                             library_file=args.library or None)
-    routes.prepare(args.model, args.route, options)  # so that the time below is the simulation's
-    t0 = time.perf_counter()
-    result = routes.simulate(args.model, args.route, options)
+    params = _params(args.param, args.start_value)
+    if args.output_variables and args.route not in ("fmu", "cs"):
+        raise UsageError(f"--output-variables needs the fmu or the cs route, not {args.route!r}")
+    if _is_fmu_file(args.model):
+        if args.library:
+            raise UsageError("--library names Modelica libraries; an FMU file needs none")
+        t0 = time.perf_counter()
+        result = _simulate_fmu_file(args, params)
+        stem = Path(args.model).stem
+    else:
+        options = routes.Options(stop_time=args.stop_time, start_time=args.start_time,
+                                 interval=args.output_interval, tolerance=args.tolerance, max_step=args.max_step,
+                                 params=params, outputs=args.output_variables, fmi_version=args.fmi_version,
+                                 library_file=args.library or None)
+        routes.prepare(args.model, args.route, options)  # so that the time below is the simulation's
+        t0 = time.perf_counter()
+        result = routes.simulate(args.model, args.route, options)
+        stem = file_stem(args.model)
     seconds = time.perf_counter() - t0
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{file_stem(args.model)}.{args.route}.csv"
+    if args.output_file is not None:
+        path = Path(args.output_file)
+        path.parent.mkdir(parents=True, exist_ok=True)
+    else:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        path = out / f"{stem}.{args.route}.csv"
     result.to_csv(path)
     for warning in result.warnings:
         print(f"{args.model}: {warning}", file=sys.stderr)
@@ -101,12 +166,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 def cmd_check(args: argparse.Namespace) -> int:
     if args.route == "openmodelica":
-        from harness import om_check
-
         return om_check.main(args.models or None, args.time_limit)
     from harness import frontend, library, userlib
     from harness.fmu import build_fmu
-    from harness.simulate import simulate_fmu, SolverOptions, check_valid
+    from harness.simulate import SolverOptions, check_valid, simulate_fmu
 
     libraries = args.library or None
     if args.models:
@@ -277,18 +340,31 @@ def parser() -> argparse.ArgumentParser:
                    help="the FMU's path, or a folder for <MODEL>.fmu (default: build/fmu/<MODEL>.fmu)")
     s.add_argument("--library", type=Path, action="append", default=[], metavar="FILE|FOLDER", help=LIBRARY_HELP)
     s.set_defaults(run=cmd_export)
-    s = sub.add_parser("simulate", help="simulate a model and write its result as CSV")
-    s.add_argument("model")
+    s = sub.add_parser("info", help="what a master sees of a model's FMU or of an .fmu file: interfaces, inputs, "
+                                    "outputs, parameters")
+    s.add_argument("model", metavar="MODEL|FILE.fmu")
+    s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0")
+    s.add_argument("--library", type=Path, action="append", default=[], metavar="FILE|FOLDER", help=LIBRARY_HELP)
+    s.set_defaults(run=cmd_info)
+    s = sub.add_parser("simulate", help="simulate a model (or an .fmu file) and write its result as CSV")
+    s.add_argument("model", metavar="MODEL|FILE.fmu")
     s.add_argument("--route", choices=routes.ROUTES, default=routes.DEFAULT_ROUTE,
                    help="; ".join(f"{name}: {text}" for name, text in routes.DESCRIPTIONS.items())
                    + f" (default: {routes.DEFAULT_ROUTE})")
     s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0", help="cs route: which compiled FMU")
     s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
-    s.add_argument("--stop-time", type=float, default=None)
+    s.add_argument("--start-time", type=float, default=None, help="default: the experiment annotation's")
+    s.add_argument("--stop-time", type=float, default=None, help="default: the experiment annotation's")
+    s.add_argument("--output-interval", type=float, default=None, help="default: the experiment's Interval")
     s.add_argument("--tolerance", type=float, default=None)
     s.add_argument("--max-step", type=float, default=None, help="fmu/cs routes: bound on the solver step")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
-    s.add_argument("--out", default="build/results")
+    s.add_argument("--start-value", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                   help="as --param, in fmpy's spelling (repeatable)")
+    s.add_argument("--output-variables", nargs="+", default=None, metavar="NAME",
+                   help="fmu/cs routes: record only these variables (default: all)")
+    s.add_argument("--output-file", default=None, metavar="FILE.csv", help="the result's path (instead of --out)")
+    s.add_argument("--out", default="build/results", help="folder of <MODEL>.<route>.csv")
     s.add_argument("--library", type=Path, action="append", default=[], metavar="FILE|FOLDER", help=LIBRARY_HELP)
     s.set_defaults(run=cmd_simulate)
     s = sub.add_parser("check", help="build, validate and simulate every model")
@@ -297,8 +373,9 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--route", choices=["fmu", "openmodelica"], default="fmu",
                    help="openmodelica: simulate each model in omc (its default settings) and compare it with the fmu "
                         "route (2e-3 of range over +-2 output intervals, event rows as left/right limits), a table")
-    s.add_argument("--time-limit", type=float, default=120.0,
-                   help="openmodelica: seconds allowed for each model's omc process (default 120)")
+    s.add_argument("--time-limit", type=float, default=om_check.TIME_LIMIT,
+                   help="openmodelica: seconds allowed for each model's omc process: translation, compilation "
+                        f"and simulation (default {om_check.TIME_LIMIT:g})")
     s.set_defaults(run=cmd_check)
     s = sub.add_parser("lint", help="check the library's rules (documentation, units, diagrams, ...); "
                                     "prints path:line: rule: message")
@@ -363,6 +440,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return int(args.run(args))
+    except UsageError as error:
+        print(f"harness {args.command}: {error}", file=sys.stderr)
+        return 2
     except HarnessError as error:
         print(f"harness: {error}", file=sys.stderr)
         return 1

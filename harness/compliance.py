@@ -90,7 +90,7 @@ def discover(root: Path) -> list[Case]:
 def _annotation_text(text: str, offset: int, body: str) -> str:
     """The class's own text with the string contents restored (the masked body blanks them)."""
     own = text[offset:offset + len(body)]
-    return "".join(o if b != " " or o == "\n" else " " for o, b in zip(own, body)) if own else body
+    return "".join(o if b != " " or o == "\n" else " " for o, b in zip(own, body, strict=False)) if own else body
 
 
 def prepare(root: Path, case: Case, workdir: Path) -> Path:

@@ -18,11 +18,12 @@ import ctypes
 import shutil
 import tempfile
 import time
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Mapping
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.model_description import ModelDescription
 
 from harness.errors import SimulationError
 from harness.fmu import driver
@@ -30,6 +31,7 @@ from harness.fmu.cache import read_resource
 from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.result import Result
 from harness.simulate import EventLog, SolverOptions, warning_text
+from harness.userlib import LibraryPaths
 
 ROUTE = "cs"
 _EXCLUDED_KINDS = ("parameter", "calculatedParameter", "independent")
@@ -125,7 +127,6 @@ def simulate_cs(
     missing = sorted(set(outputs) - set(variables))
     if missing:
         raise SimulationError(name, ROUTE, f"no variables named {missing} in {fmu.name}")
-    is_fmi3 = md.fmiVersion.startswith("3")
     vrs = [variables[n].valueReference for n in outputs]
     types = [variables[n].type for n in outputs]
     log = _Log()
@@ -136,8 +137,8 @@ def simulate_cs(
         try:
             # the C loop knows no terminate(): a model that has one steps from Python
             terminates = bool((read_resource(fmu) or {}).get("terminate_messages"))
-            return _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events,
-                        use_driver=not terminates)
+            return _run(_CoSimulation(slave, md), variables, values, outputs, vrs, types, options, name, log,
+                        events, use_driver=not terminates)
         finally:
             try:
                 slave.terminate()
@@ -148,44 +149,66 @@ def simulate_cs(
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, log, events,
+class _CoSimulation:
+    """The Co-Simulation calls of the loop under one set of names, for FMI 3.0 and FMI 2.0 alike."""
+
+    def __init__(self, slave, md: ModelDescription) -> None:
+        self.slave = slave
+        self.fmi3 = md.fmiVersion.startswith("3")
+        self.prefix = "fmi3" if self.fmi3 else "fmi2"
+        self.get_float = slave.getFloat64 if self.fmi3 else slave.getReal
+        self.set_float = slave.setFloat64 if self.fmi3 else slave.setReal
+        self.get_int = slave.getInt32 if self.fmi3 else slave.getInteger
+        self.get_float_c_name = "fmi3GetFloat64" if self.fmi3 else "fmi2GetReal"
+
+    def initialize(self, tolerance: float, t0: float, t1: float) -> None:
+        if self.fmi3:
+            self.slave.enterInitializationMode(tolerance=tolerance, startTime=t0, stopTime=t1)
+        else:
+            self.slave.setupExperiment(tolerance=tolerance, startTime=t0, stopTime=t1)
+            self.slave.enterInitializationMode()
+        self.slave.exitInitializationMode()
+
+    def float_reader(self, refs, values, n: int) -> Callable[[], None]:
+        """Reads n Float64/Real values by reference into ``values`` with one FMI call."""
+        call, component = getattr(self.slave, self.get_float_c_name), self.slave.component
+        if self.fmi3:
+            return lambda: call(component, refs, n, values, n)
+        return lambda: call(component, refs, n, values)
+
+    def terminated_in_step(self, error: Exception | None, result: object, log: _Log) -> bool:
+        """terminate() ended the simulation inside a step (FMI 3: a flag; FMI 2: fmi2Discard)."""
+        if self.fmi3:
+            return bool(result[1]) if isinstance(result, tuple) else False
+        return error is not None and getattr(error, "status", None) == 2 and log.terminated is not None
+
+
+def _run(fmi: _CoSimulation, variables, values, outputs, vrs, types, options, name, log, events,
          use_driver=True) -> Result:
+    slave = fmi.slave
     t0, t1 = options.start_time, options.stop_time
     interval = options.interval()
-    get = slave.getFloat64 if is_fmi3 else slave.getReal
-    set_ = slave.setFloat64 if is_fmi3 else slave.setReal
     real = [k for k, ty in enumerate(types) if ty in ("Real", "Float64")]
     integer = [k for k, ty in enumerate(types) if ty in ("Integer", "Int32")]
     boolean = [k for k, ty in enumerate(types) if ty == "Boolean"]
     n_real, n_out = len(real), len(vrs)
     buffer = (ctypes.c_uint32 * n_real)(*[vrs[k] for k in real])
     data = (ctypes.c_double * n_real)()
-    c_get = slave.fmi3GetFloat64 if is_fmi3 else slave.fmi2GetReal
-    get_int = slave.getInt32 if is_fmi3 else slave.getInteger
-    component = slave.component
+    read_floats = fmi.float_reader(buffer, data, n_real)
     # The C output loop reads Float64 values and knows no terminate(): a model with discrete outputs
     # or a terminate() steps from Python.
     use_driver = use_driver and n_real == n_out
 
     def read() -> np.ndarray:
         if n_real:
-            if is_fmi3:
-                c_get(component, buffer, n_real, data, n_real)
-            else:
-                c_get(component, buffer, n_real, data)
+            read_floats()
         row = np.empty(n_out)
         row[real] = np.frombuffer(data, dtype=np.float64, count=n_real)
         if integer:
-            row[integer] = get_int([vrs[k] for k in integer])
+            row[integer] = fmi.get_int([vrs[k] for k in integer])
         if boolean:
             row[boolean] = [float(b) for b in slave.getBoolean([vrs[k] for k in boolean])]
         return row
-
-    def terminated_in_step(error: Exception | None, result: object) -> bool:
-        """terminate() ended the simulation inside a step (FMI 3: a flag; FMI 2: fmi2Discard)."""
-        if is_fmi3:
-            return bool(result[1]) if isinstance(result, tuple) else False
-        return error is not None and getattr(error, "status", None) == 2 and log.terminated is not None
 
     def failure(what: str, t: float) -> SimulationError:
         detail = "; ".join(log.errors) or f"{what} failed at t = {t:.9g}"
@@ -197,15 +220,10 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, 
     started = time.perf_counter()
     try:
         for key, value in values.items():
-            set_([variables[key].valueReference], [float(value)])
-        if is_fmi3:
-            slave.enterInitializationMode(tolerance=options.tolerance, startTime=t0, stopTime=t1)
-        else:
-            slave.setupExperiment(tolerance=options.tolerance, startTime=t0, stopTime=t1)
-            slave.enterInitializationMode()
-        slave.exitInitializationMode()
+            fmi.set_float([variables[key].valueReference], [float(value)])
+        fmi.initialize(options.tolerance, t0, t1)
         n_steps = int(np.ceil((t1 - t0) / interval - 1e-9)) if t1 > t0 else 0
-        table = _drive(slave, is_fmi3, t0, t1, interval, n_steps, buffer, n_out) if use_driver else None
+        table = _drive(fmi, t0, t1, interval, n_steps, buffer, n_out) if use_driver else None
         if table is not None:
             times = [min(t0 + k * interval, t1) for k in range(n_steps + 1)]
             rows = list(table)
@@ -222,15 +240,15 @@ def _run(slave, is_fmi3, variables, values, outputs, vrs, types, options, name, 
                     outcome, failed = slave.doStep(t, t_next - t), None
                 except Exception as error:  # noqa: BLE001 - fmpy's FMICallException
                     outcome, failed = None, error
-                if terminated_in_step(failed, outcome):
-                    t_next, stopped = float(get([0])[0]), True  # the time at which it fired
+                if fmi.terminated_in_step(failed, outcome, log):
+                    t_next, stopped = float(fmi.get_float([0])[0]), True  # the time at which it fired
                 elif failed is not None:
                     raise failed
                 t = t_next
                 times.append(t)
                 rows.append(read())
         integration = time.perf_counter() - started
-        stats = _statistics(slave, is_fmi3, variables)
+        stats = _statistics(fmi, variables)
         stats["integration_seconds"] = integration
     except SimulationError:
         raise
@@ -254,17 +272,17 @@ class _StepFailed(Exception):
         self.t = t
 
 
-def _drive(slave, is_fmi3: bool, t0: float, t1: float, interval: float, n_steps: int, buffer, n_out: int):
+def _drive(fmi: _CoSimulation, t0: float, t1: float, interval: float, n_steps: int, buffer, n_out: int):
     """The whole output loop in C (:mod:`harness.fmu.driver`): the table of outputs, or None without the driver."""
     lib = driver.load()
     if lib is None:
         return None
     table = np.zeros((n_steps + 1, n_out))
     done = ctypes.c_long(0)
-    prefix = "fmi3" if is_fmi3 else "fmi2"
-    do_step = ctypes.cast(getattr(slave.dll, f"{prefix}DoStep"), ctypes.c_void_p)
-    get = ctypes.cast(getattr(slave.dll, f"{prefix}GetFloat64" if is_fmi3 else "fmi2GetReal"), ctypes.c_void_p)
-    run = lib.ow_drive_fmi3 if is_fmi3 else lib.ow_drive_fmi2
+    slave = fmi.slave
+    do_step = ctypes.cast(getattr(slave.dll, f"{fmi.prefix}DoStep"), ctypes.c_void_p)
+    get = ctypes.cast(getattr(slave.dll, fmi.get_float_c_name), ctypes.c_void_p)
+    run = lib.ow_drive_fmi3 if fmi.fmi3 else lib.ow_drive_fmi2
     status = run(slave.component, do_step, get, t0, t1, interval, n_steps, ctypes.cast(buffer, ctypes.c_void_p),
                  n_out, table.ctypes.data_as(ctypes.c_void_p), ctypes.byref(done))
     if status:
@@ -272,13 +290,13 @@ def _drive(slave, is_fmi3: bool, t0: float, t1: float, interval: float, n_steps:
     return table
 
 
-def _statistics(slave, is_fmi3, variables) -> dict[str, float]:
+def _statistics(fmi: _CoSimulation, variables) -> dict[str, float]:
     ints = [variables[n].valueReference for n in STATISTICS if n in variables]
-    counts = slave.getInt32(ints) if is_fmi3 else slave.getInteger(ints)
+    counts = fmi.get_int(ints)
     reals = [variables[n].valueReference for n in SOLVER_SECONDS]
-    seconds = (slave.getFloat64 if is_fmi3 else slave.getReal)(reals)
-    stats = {n.split(".", 1)[1]: float(c) for n, c in zip(STATISTICS, counts)}
-    stats.update({n.split(".", 1)[1]: float(s) for n, s in zip(SOLVER_SECONDS, seconds)})
+    seconds = fmi.get_float(reals)
+    stats = {n.split(".", 1)[1]: float(c) for n, c in zip(STATISTICS, counts, strict=False)}
+    stats.update({n.split(".", 1)[1]: float(s) for n, s in zip(SOLVER_SECONDS, seconds, strict=False)})
     return stats
 
 
@@ -291,7 +309,7 @@ def simulate_model_cs(
     tolerance: float | None = None,
     max_step: float | None = None,
     params: Mapping[str, float] | None = None,
-    library_file: Path | None = None,
+    library_file: LibraryPaths = None,
     events: EventLog | None = None,
     outputs: list[str] | None = None,
     version: str = "3.0",

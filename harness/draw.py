@@ -24,8 +24,20 @@ from pathlib import Path
 
 from harness import library
 from harness.annotations import AnnotationError, Call, parse_arguments
-from harness.graphics import (DEFAULT_EXTENT, Affine, Item, Layer, Point, Rectangle, Style, Text,
-                              component_transform, layer, line_of_connect, placement)
+from harness.graphics import (
+    DEFAULT_EXTENT,
+    Affine,
+    Item,
+    Layer,
+    Point,
+    Rectangle,
+    Style,
+    Text,
+    component_transform,
+    layer,
+    line_of_connect,
+    placement,
+)
 from harness.mo_elements import Component, Modifier
 from harness.mo_index import LibraryIndex
 

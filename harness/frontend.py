@@ -30,7 +30,7 @@ import rumoca
 
 from harness import library, userlib
 from harness.errors import CompileError, HarnessError, UnknownModelError
-from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, read_source, scan_source
+from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, read_source
 from harness.userlib import LibraryPaths, Sources
 
 __all__ = ["LibraryPaths", "class_description", "dae", "experiment_of", "find_class", "load", "parameter_values",

@@ -159,7 +159,7 @@ class LayoutGeometry(_LeastSquaresKinematics):
         """The wheel Jacobian A (n x 3): w = A @ (vx, vy, Omega)."""
         z = np.array([0.0, 0.0, 1.0])
         rows = []
-        for (x, y), yaw, delta in zip(np.asarray(self.positions, float), self.yaws, self.roller_angles):
+        for (x, y), yaw, delta in zip(np.asarray(self.positions, float), self.yaws, self.roller_angles, strict=False):
             d = np.array([math.cos(yaw), math.sin(yaw), 0.0])
             u = np.array([math.cos(yaw + delta), math.sin(yaw + delta), 0.0])
             p = np.array([x, y, 0.0])

@@ -59,8 +59,7 @@ from harness.connectors import connector_balance
 from harness.errors import HarnessError
 from harness.mo_elements import Component, Elements, Modifier
 from harness.mo_index import LibraryIndex
-from harness.mo_scan import (LibraryScanError, ModelicaClass, mask, matching_paren, read_source, scan_source,
-                              split_top)
+from harness.mo_scan import LibraryScanError, ModelicaClass, mask, matching_paren, read_source, scan_source, split_top
 
 __all__ = ["Finding", "RULES", "lint", "main"]
 

@@ -18,7 +18,6 @@ from harness.errors import HarnessError
 from harness.result import Result
 
 if TYPE_CHECKING:
-    from harness.fmu.cache import BuildInfo
     from harness.kinematics import TrackingMetrics
     from harness.platforms import PlatformSetup
 
@@ -80,8 +79,8 @@ class ModelReport:
         return not self.failures
 
 
-def build_into(rep: ModelReport) -> BuildInfo | None:
-    """Build (or fetch) the FMU of ``rep.model`` into the report; the BuildInfo, or None on failure."""
+def build_into(rep: ModelReport) -> routes.Build | None:
+    """Build (or fetch) the FMU of ``rep.model`` into the report; what routes.prepare made, or None on failure."""
     try:
         t = time.perf_counter()
         info = routes.prepare(rep.model, FMU_ROUTE)

@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -174,7 +174,8 @@ def mjcf(parameters: Mapping[str, float], setup: PlatformSetup, n_rollers: int, 
                 f'<geom type="ellipsoid" size="{half:.6g} {b:.6g} {b:.6g}" contype="1" conaffinity="0"/></body>')
         j_hub = 0.5 * hub * R0 * R0
         wheels.append(
-            f'<body name="wheel{i + 1}" pos="{x:.6g} {y:.6g} 0" quat="{math.cos(half_yaw):.10g} 0 0 {math.sin(half_yaw):.10g}">'
+            f'<body name="wheel{i + 1}" pos="{x:.6g} {y:.6g} 0" '
+            f'quat="{math.cos(half_yaw):.10g} 0 0 {math.sin(half_yaw):.10g}">'
             f'<joint name="hub{i + 1}" type="hinge" axis="0 1 0" armature="{armature:.6g}"/>'
             f'<inertial pos="0 0 0" mass="{hub:.6g}" diaginertia="{j_hub:.6g} {2 * j_hub:.6g} {j_hub:.6g}"/>'
             + "".join(rollers) + "</body>")

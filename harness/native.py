@@ -15,8 +15,15 @@ from collections.abc import Mapping
 import rumoca
 
 from harness.errors import SimulationError
-from harness.frontend import (LibraryPaths, experiment_of, load, load_modified, parameter_values,
-                              structural_parameters, unknown_parameters)
+from harness.frontend import (
+    LibraryPaths,
+    experiment_of,
+    load,
+    load_modified,
+    parameter_values,
+    structural_parameters,
+    unknown_parameters,
+)
 from harness.result import Result
 
 __all__ = ["ROUTE", "experiment_of", "load", "parameter_values", "simulate"]

@@ -36,7 +36,10 @@ __all__ = ["EVENT_MATCH", "TIME_LIMIT", "TUBE", "WINDOW", "Deviation", "Outcome"
 TUBE = 2e-3  # of the signal's range
 WINDOW = 2.0  # output intervals either side
 EVENT_MATCH = 0.01  # output intervals: two routes' events closer than this are the same event
-TIME_LIMIT = 120.0  # seconds for one omc process (translation, compilation, simulation)
+# Seconds for one omc process: translation, C compilation and simulation. The roller models take
+# 50-90 s of translation and compilation on 2 cores before they simulate (the paper's roller with
+# inertia: 138 s in all, 49 s of it simulation); the tests bound the simulation itself to a minute.
+TIME_LIMIT = 300.0
 
 
 @dataclass(frozen=True)
@@ -182,7 +185,8 @@ def main(models: list[str] | None = None, time_limit: float = TIME_LIMIT) -> int
     if not openmodelica.available():
         raise HarnessError(openmodelica.unavailable_reason())
     names = models or [c.name for c in library.simulatable_models()]
-    header = f"{'model':58s} {'omc s':>7s} {'sim s':>7s} {'t_end':>7s} {'events':>9s} {'largest deviation':>34s}  status"
+    header = (f"{'model':58s} {'omc s':>7s} {'sim s':>7s} {'t_end':>7s} {'events':>9s} "
+              f"{'largest deviation':>34s}  status")
     print(header)
     outcomes = []
     for name in names:

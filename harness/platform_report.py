@@ -67,7 +67,8 @@ def run_platform(model: str, out_dir: Path, tolerance: float | None):
     description = library.get_class(model).description
     rep.figures = [
         plot_trajectory(result, setup, reference, out_dir / f"{model}.trajectory.png",
-                        title=f"{model}\n{description}\ntrajectory of the platform centre ({setup.wheel_model} wheels)"),
+                        title=f"{model}\n{description}\n"
+                              f"trajectory of the platform centre ({setup.wheel_model} wheels)"),
         plot_wheel_speeds(result, setup, out_dir / f"{model}.wheels.png",
                           title=f"{model}: wheel speed commands (Figure 13 style)"),
     ]

@@ -22,8 +22,17 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description
 
-from harness.kinematics import (KiwiGeometry, LayoutGeometry, MecanumGeometry, PlatformGeometry, Pose,
-                                TrackingMetrics, finite_roller_factor, integrate_pose, tracking_metrics)
+from harness.kinematics import (
+    KiwiGeometry,
+    LayoutGeometry,
+    MecanumGeometry,
+    PlatformGeometry,
+    Pose,
+    TrackingMetrics,
+    finite_roller_factor,
+    integrate_pose,
+    tracking_metrics,
+)
 from harness.result import Result
 
 __all__ = ["PlatformSetup", "evaluate", "is_platform_example", "parameters_of", "reference_of", "roller_count",

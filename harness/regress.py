@@ -194,9 +194,9 @@ def _changes(result: Result, reference: Result, signals: Sequence[str]) -> list[
 
 def _plot_failures(result: Result, reference: Result, failing: Sequence[str], out_dir: Path) -> list[Path]:
     """One picture per failing signal: the reference, its value tube, and the result."""
-    from harness.plots import save_figure  # first: it chooses the Agg backend
-
     import matplotlib.pyplot as plt
+
+    from harness.plots import save_figure  # first: it chooses the Agg backend
 
     paths = []
     for name in failing:

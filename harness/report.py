@@ -45,15 +45,22 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from harness import library, native, oracles
+from harness import library, native, oracles, routes
 from harness.errors import HarnessError
-from harness.model_report import (FMU_ROUTE, VERIFICATION_PACKAGE, ModelReport, SignalError, animate_into,
-                                  animation_lines, build_into, short_name)
+from harness.model_report import (
+    FMU_ROUTE,
+    VERIFICATION_PACKAGE,
+    ModelReport,
+    SignalError,
+    animate_into,
+    animation_lines,
+    build_into,
+    short_name,
+)
 from harness.platform_report import is_platform_example_model, platform_details, platform_table, run_platform
 from harness.result import Result, compare
 
 if TYPE_CHECKING:
-    from harness.fmu.cache import BuildInfo
     from harness.simulate import EventLog
 
 __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
@@ -178,8 +185,6 @@ def _simulate_routes(rep: ModelReport, built: bool, out_dir: Path, tolerance: fl
     reported). With *native_refusal_is_note*, a native-route error becomes a
     note ("native: not run — ...") instead of a failure.
     """
-    from harness import routes
-
     model = rep.model
     runs: dict[str, Callable[[], Result]] = {
         "native": lambda: native.simulate(model, tolerance=tolerance),
@@ -214,7 +219,7 @@ def _compare_both_routes(rep: ModelReport, names: Sequence[str] | None) -> None:
         rep.failures.append(f"native vs fmu: {exc}")
 
 
-def _units(info: BuildInfo | None, signals: Sequence[str]) -> dict[str, str]:
+def _units(info: routes.Build | None, signals: Sequence[str]) -> dict[str, str]:
     """Units of *signals* from the FMU's model description (empty when there is no FMU)."""
     if info is None:
         return {}
@@ -225,7 +230,7 @@ def _units(info: BuildInfo | None, signals: Sequence[str]) -> dict[str, str]:
             if v.name in wanted and getattr(v, "unit", None)}
 
 
-def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: BuildInfo | None, title: str,
+def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: routes.Build | None, title: str,
           reference=None, **options) -> None:
     """Plot *signals* of every route's result into ``<out_dir>/<model>.png``; failures go into the report.
 
@@ -438,7 +443,8 @@ def _details(r: ModelReport) -> list[str]:
     lines = [f"### {r.model}", ""]
     if r.diagram is not None and r.plot is not None:
         lines += ["| diagram | signals |", "|:---:|:---:|",
-                  f"| ![diagram of {short_name(r.model)}]({r.diagram.name}) | ![{short_name(r.model)}]({r.plot.name}) |", ""]
+                  f"| ![diagram of {short_name(r.model)}]({r.diagram.name}) "
+                  f"| ![{short_name(r.model)}]({r.plot.name}) |", ""]
     elif r.plot is not None or r.diagram is not None:
         shown = r.plot if r.plot is not None else r.diagram
         lines += [f"![{short_name(r.model)}]({shown.name})", ""]  # type: ignore[union-attr]

@@ -106,7 +106,8 @@ class Result:
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         header = ",".join(f'"{n}"' for n in ["time", *self.names])
-        data = np.column_stack([self.time, *self.signals.values()]) if len(self.time) else np.zeros((0, 1 + len(self.signals)))
+        data = (np.column_stack([self.time, *self.signals.values()]) if len(self.time)
+                else np.zeros((0, 1 + len(self.signals))))
         with path.open("w", encoding="utf-8", newline="\n") as fh:
             fh.write(header + "\n")
             for row in data:

@@ -15,10 +15,10 @@ import ctypes
 import math
 import shutil
 import tempfile
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from math import isclose
 from pathlib import Path
-from typing import Mapping
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -29,6 +29,8 @@ from fmpy.validation import validate_fmu
 from harness.errors import SimulationError, ValidationError
 from harness.fmu.cache import read_resource
 from harness.result import Result
+from harness.userlib import LibraryPaths
+
 
 @dataclass(frozen=True)
 class SolverOptions:
@@ -106,7 +108,7 @@ def _instantiate(unzipdir: str, md: ModelDescription, log: FmuLog):
 
 
 def _not_finite(names: list[str], values: np.ndarray) -> list[str]:
-    bad = [f"{n} = {v:g}" for n, v in zip(names, values) if not np.isfinite(v)]
+    bad = [f"{n} = {v:g}" for n, v in zip(names, values, strict=False) if not np.isfinite(v)]
     return bad[:5] + (["..."] if len(bad) > 5 else [])
 
 
@@ -153,7 +155,6 @@ def simulate_fmu(
     side = read_resource(fmu) or {}
     if md.modelExchange is None:
         raise SimulationError(model or md.modelName, "fmu", f"{fmu} offers no Model Exchange interface")
-    is_fmi3 = md.fmiVersion.startswith("3")
     variables = _fmu_variables(md)
     unknown = sorted(set(start_values or {}) - set(variables))
     if unknown:
@@ -192,7 +193,7 @@ def simulate_fmu(
         extract(str(fmu), unzipdir)
         instance = _instantiate(unzipdir, md, log)
         try:
-            return _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
+            return _run(instance, md, options, start_values, outputs, vrs, model, events, CVodeSolver,
                         typed, variables, log)
         except SimulationError:
             raise
@@ -209,46 +210,66 @@ def simulate_fmu(
         shutil.rmtree(unzipdir, ignore_errors=True)
 
 
-class _Reader:
-    """Reads a fixed list of Float64/Real variables with one FMI call into a reused buffer."""
+class _ModelExchange:
+    """The Model Exchange calls of the loop under one set of names, for FMI 3.0 and FMI 2.0 alike."""
 
-    def __init__(self, instance, is_fmi3: bool, vrs: list[int]) -> None:
-        self.n = len(vrs)
-        self.vrs = (ctypes.c_uint32 * self.n)(*vrs)
-        self.values = (ctypes.c_double * self.n)()
-        self.call = instance.fmi3GetFloat64 if is_fmi3 else instance.fmi2GetReal
-        self.component = instance.component
-        self.is_fmi3 = is_fmi3
+    def __init__(self, instance, md: ModelDescription) -> None:
+        self.instance = instance
+        self.fmi3 = md.fmiVersion.startswith("3")
+        self.get_derivatives = instance.getContinuousStateDerivatives if self.fmi3 else instance.getDerivatives
+        self.get_int = instance.getInt32 if self.fmi3 else instance.getInteger
+        self._update = instance.updateDiscreteStates if self.fmi3 else instance.newDiscreteStates
 
-    def __call__(self) -> np.ndarray:
-        if self.is_fmi3:
-            self.call(self.component, self.vrs, self.n, self.values, self.n)
+    def initialize(self, md: ModelDescription, start_values: dict[str, float], tolerance: float, t0: float,
+                   t1: float) -> None:
+        """Start values, then initialisation mode and its end (FMI 2.0 sets up the experiment first)."""
+        if self.fmi3:
+            apply_start_values(self.instance, md, start_values)
+            self.instance.enterInitializationMode(tolerance=tolerance, startTime=t0, stopTime=t1)
         else:
-            self.call(self.component, self.vrs, self.n, self.values)
-        return np.frombuffer(self.values, dtype=np.float64, count=self.n).copy()
+            self.instance.setupExperiment(tolerance=tolerance, startTime=t0, stopTime=t1)
+            apply_start_values(self.instance, md, start_values)
+            self.instance.enterInitializationMode()
+        self.instance.exitInitializationMode()
 
+    def event_iteration(self) -> tuple[bool, float | None]:
+        """Run the discrete-state update to a fixed point; return (terminate, next time event)."""
+        needed = True
+        terminate = False
+        next_time: float | None = None
+        while needed and not terminate:
+            needed, terminate, _, _, defined, t_next = self._update()
+            next_time = t_next if defined else None
+        return terminate, next_time
 
-def _event_iteration(instance, is_fmi3: bool) -> tuple[bool, float | None]:
-    """Run the discrete-state update to a fixed point; return (terminate, next time event)."""
-    needed = True
-    terminate = False
-    next_time: float | None = None
-    while needed and not terminate:
-        if is_fmi3:
-            needed, terminate, _, _, defined, t_next = instance.updateDiscreteStates()
+    def reader(self, vrs: list[int]) -> Callable[[], np.ndarray]:
+        """Reads a fixed list of Float64/Real variables with one FMI call into a buffer allocated once."""
+        n = len(vrs)
+        refs = (ctypes.c_uint32 * n)(*vrs)
+        values = (ctypes.c_double * n)()
+        component = self.instance.component
+        if self.fmi3:
+            call3 = self.instance.fmi3GetFloat64
+
+            def read() -> np.ndarray:
+                call3(component, refs, n, values, n)
+                return np.frombuffer(values, dtype=np.float64, count=n).copy()
         else:
-            needed, terminate, _, _, defined, t_next = instance.newDiscreteStates()
-        next_time = t_next if defined else None
-    return terminate, next_time
+            call2 = self.instance.fmi2GetReal
+
+            def read() -> np.ndarray:
+                call2(component, refs, n, values)
+                return np.frombuffer(values, dtype=np.float64, count=n).copy()
+        return read
 
 
-def _derivatives_not_finite(instance, md, is_fmi3: bool, nx: int) -> str:
+def _derivatives_not_finite(fmi: _ModelExchange, md: ModelDescription, nx: int) -> str:
     """Which derivatives are NaN or infinite at the point where the solver gave up ('' if none)."""
     if not nx:
         return ""
     try:
         dx = (ctypes.c_double * nx)()
-        (instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives)(dx, nx)
+        fmi.get_derivatives(dx, nx)
     except Exception:  # noqa: BLE001 - best effort, the solver's message is the essential part
         return ""
     names = [f"der({v.derivative.name})" for v in md.modelVariables if getattr(v, "derivative", None) is not None]
@@ -333,12 +354,12 @@ class _OneSided:
     rises through it again 1e-14 s later; two rollers hand a load over).
     """
 
-    def __init__(self, instance, is_fmi3: bool, solver, nx: int) -> None:
+    def __init__(self, fmi: _ModelExchange, solver, nx: int) -> None:
         from fmpy.sundials.libraries import sundials_cvode
         from fmpy.sundials.nvector_serial import NV_DATA_S, N_VNew_Serial
 
-        self.instance, self.nx, self.solver = instance, nx, solver
-        self.get_dx = instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives
+        self.instance, self.nx, self.solver = fmi.instance, nx, solver
+        self.get_dx = fmi.get_derivatives
         self.x = (ctypes.c_double * max(nx, 1))()
         self.moved = (ctypes.c_double * max(nx, 1))()
         self.dky = N_VNew_Serial(max(nx, 1), solver.sunctx) if nx else None
@@ -400,7 +421,7 @@ class _OneSided:
         self._set(t, self.x)
 
 
-def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, events, CVodeSolver,
+def _run(instance, md, options, start_values, outputs, vrs, model, events, CVodeSolver,
          typed, variables, log) -> Result:
     name = model or md.modelName
     notes: list[str] = []
@@ -413,15 +434,9 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     t0, t1 = options.start_time, options.stop_time
     interval = options.interval()
     max_step = options.max_step if options.max_step is not None else interval
-    if is_fmi3:
-        apply_start_values(instance, md, start_values)
-        instance.enterInitializationMode(tolerance=options.tolerance, startTime=t0, stopTime=t1)
-    else:
-        instance.setupExperiment(tolerance=options.tolerance, startTime=t0, stopTime=t1)
-        apply_start_values(instance, md, start_values)
-        instance.enterInitializationMode()
-    instance.exitInitializationMode()
-    terminate, next_time_event = _event_iteration(instance, is_fmi3)
+    fmi = _ModelExchange(instance, md)
+    fmi.initialize(md, start_values, options.tolerance, t0, t1)
+    terminate, next_time_event = fmi.event_iteration()
     stop = terminate and ended(t0)
     if not stop:
         instance.enterContinuousTimeMode()
@@ -439,8 +454,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
         nz=nz,
         get_x=instance.getContinuousStates,
         set_x=instance.setContinuousStates,
-        get_dx=counters.wrap("rhsEvaluations",
-                             instance.getContinuousStateDerivatives if is_fmi3 else instance.getDerivatives),
+        get_dx=counters.wrap("rhsEvaluations", fmi.get_derivatives),
         get_z=counters.wrap("rootEvaluations", instance.getEventIndicators),
         get_nominals=_nominals_from(md, nx),
         set_time=instance.setTime,
@@ -455,11 +469,11 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     rows: list[np.ndarray] = []
 
     # One FMI call per sample reads the outputs, into a buffer allocated once.
-    read = _Reader(instance, is_fmi3, list(vrs))
+    read = fmi.reader(list(vrs))
     n_out = len(vrs)
     int_vrs = [variables[n].valueReference for n in typed if variables[n].type in ("Integer", "Int32")]
     bool_vrs = [variables[n].valueReference for n in typed if variables[n].type == "Boolean"]
-    get_int = instance.getInt32 if is_fmi3 else instance.getInteger
+    get_int = fmi.get_int
     real_names = outputs[:n_out]
 
     def sample(t: float) -> None:
@@ -476,7 +490,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
     t = t0
     n_grid = 0
     sample(t)
-    one_sided = _OneSided(instance, is_fmi3, solver, nx)
+    one_sided = _OneSided(fmi, solver, nx)
     states = (ctypes.c_double * max(nx, 1))()
     side_states = [v.derivative.name for v in md.modelVariables if getattr(v, "derivative", None) is not None]
     side_states = side_states if len(side_states) == nx else None
@@ -489,7 +503,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
             state_event, _, t = solver.step(t, target)
         except RuntimeError as error:
             raise SimulationError(name, "fmu", f"CVode failed at t = {t:.9g}: {error}"
-                                  + _derivatives_not_finite(instance, md, is_fmi3, nx)) from None
+                                  + _derivatives_not_finite(fmi, md, nx)) from None
         instance.setTime(t)
         if nx == 0:
             # CasADi's FMU re-evaluates its equations when states are set, not when only
@@ -521,7 +535,7 @@ def _run(instance, md, is_fmi3, options, start_values, outputs, vrs, model, even
             else:
                 sample(t)
             instance.enterEventMode()
-            terminate, next_time_event = _event_iteration(instance, is_fmi3)
+            terminate, next_time_event = fmi.event_iteration()
             if terminate and ended(t):
                 sample(t)  # the values with which it ended
                 break
@@ -563,7 +577,7 @@ def simulate_model(
     tolerance: float | None = None,
     max_step: float | None = None,
     params: Mapping[str, float] | None = None,
-    library_file: Path | None = None,
+    library_file: LibraryPaths = None,
     events: EventLog | None = None,
     outputs: list[str] | None = None,
     modifiers: Mapping[str, float] | None = None,

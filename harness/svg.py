@@ -186,9 +186,9 @@ class _Writer:
         """Smooth.Bezier: quadratic pieces through the midpoints, the points as control points."""
         if len(pts) < 3:
             return ""
-        mid = [((a[0] + b[0]) / 2, (a[1] + b[1]) / 2) for a, b in zip(pts, pts[1:])]
+        mid = [((a[0] + b[0]) / 2, (a[1] + b[1]) / 2) for a, b in zip(pts, pts[1:], strict=False)]
         d = f"M{_pts([pts[0]])} L{_pts([mid[0]])}"
-        for ctrl, end in zip(pts[1:-1], mid[1:]):
+        for ctrl, end in zip(pts[1:-1], mid[1:], strict=False):
             d += f" Q{_pts([ctrl])} {_pts([end])}"
         d += f" L{_pts([pts[-1]])}"
         return d + (" Z" if closed else "")

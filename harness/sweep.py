@@ -90,9 +90,8 @@ from harness.fmu import build_compiled
 from harness.simulate import SolverOptions
 from harness.userlib import LibraryPaths
 
-__all__ = ["Axis", "CaseSpec", "SweepError", "Table", "parse_values", "plan", "platform_signals", "plot", "roller_modifiers",
-           "run_case", "sweep", "END_RADIUS_SHARE",
-           "METHODS", "SCHEDULER_TIMEOUT"]
+__all__ = ["Axis", "CaseSpec", "SweepError", "Table", "parse_values", "plan", "platform_signals", "plot",
+           "roller_modifiers", "run_case", "sweep", "END_RADIUS_SHARE", "METHODS", "SCHEDULER_TIMEOUT"]
 
 METHODS = ("lhs", "random")
 SCHEDULER_TIMEOUT = 10.0  # s to reach a scheduler given by address
@@ -194,8 +193,8 @@ def plan(axes: list[Axis], samples: int | None, method: str = "lhs", seed: int =
     cases = []
     for combo in itertools.product(*(a.values for a in grid)):
         for point in points:
-            values = dict(zip((a.name for a in grid), combo))
-            values.update(zip((a.name for a in ranged), (float(v) for v in point)))
+            values = dict(zip((a.name for a in grid), combo, strict=False))
+            values.update(zip((a.name for a in ranged), (float(v) for v in point), strict=False))
             cases.append({a.name: values[a.name] for a in axes})
     return cases
 
@@ -437,7 +436,7 @@ def _build_all(model: str, library_file: LibraryPaths, groups: list[_Group], job
     # inherit one of their locks held and wait on it for ever (seen: the builds of a structural sweep hung).
     with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(groups))),
                              mp_context=multiprocessing.get_context("spawn")) as pool:
-        return list(pool.map(_build, *zip(*[(model, library_file, g.modifiers) for g in groups])))
+        return list(pool.map(_build, *zip(*[(model, library_file, g.modifiers) for g in groups], strict=False)))
 
 
 # ----------------------------------------------------------------- parameters
@@ -627,7 +626,7 @@ def sweep(
     order = list(groups)
     built = _build_all(model, library_file, [groups[k] for k in order], workers or os.cpu_count() or 1) \
         if structural else [(base, "")]
-    fmus = {k: (Path(p) if p else None, e) for k, (p, e) in zip(order, built)}
+    fmus = {k: (Path(p) if p else None, e) for k, (p, e) in zip(order, built, strict=False)}
     payload = {k: Path(p).read_bytes() for k, (p, _) in fmus.items() if p is not None}
     digests = {k: _digest(b) for k, b in payload.items()}
     options = SolverOptions(t0, t1, dt, rtol)
@@ -642,7 +641,7 @@ def sweep(
     is_platform = platforms.is_platform_example(known.settable)
     specs: dict[int, CaseSpec] = {}
     records: dict[int, dict] = dict(done)
-    for index, (case, key) in enumerate(zip(cases, case_group)):
+    for index, (case, key) in enumerate(zip(cases, case_group, strict=False)):
         if index in done:
             continue
         fmu, build_error = fmus[key]
@@ -738,7 +737,7 @@ def plot(table: Table, parameters: Sequence[str], folder: Path, title: str = "")
         fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
         x = table[name][ok]
         alone = len(parameters) == 1
-        for ax, metric in zip(axes.flat, shown):
+        for ax, metric in zip(axes.flat, shown, strict=False):
             y = table[metric][ok]
             if alone:
                 order = np.argsort(x)

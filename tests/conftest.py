@@ -63,6 +63,43 @@ def pytest_runtest_setup(item: pytest.Item) -> None:
 
 
 
+# --- the fast tier: make test-fast ---------------------------------------------------------------
+
+# One case of each part of the physics and of each tool, against its oracle (node ids, or their
+# prefix before a parameter): what make test-fast runs in a few minutes; make test runs everything.
+FAST = (
+    "test_tires.py::test_rig_longitudinal_steady_state[sx+0.02_Fz3000]",  # TMeasy curve, load tables
+    "test_tires.py::test_bad_input_stops_with_message[sM_zero]",
+    "test_verification.py::test_route_matches_closed_form[BouncingBall-defaults-fmu]",  # events, closed form
+    "test_verification.py::test_fmu_and_native_routes_agree[ShortContact]",
+    "test_event_rows.py::test_bouncing_ball_touchdown_and_lift_off_rows",  # left/right limits
+    "test_event_rows.py::test_a_relation_holds_its_branch_between_events[fmu]",
+    "test_wheels.py::test_drive_torque_balances_the_tire_force_in_steady_state",  # single-roller wheel
+    "test_wheels.py::test_srw_follows_the_tire_curve_with_the_slip_of_eq6",
+    "test_massless_roller_wheel.py::test_handovers_are_state_events_one_per_roller_pitch",  # rollers
+    "test_platforms.py::test_single_roller_platform_follows_its_kinematic_reference[OmniWheels.Examples.MecanumZigzag]",
+    "test_platforms.py::test_wheel_loads_at_rest",  # eqs. 8/9, statics
+    "test_kinematics.py",
+    "test_world.py::test_a_bad_ground_stops_the_simulation_with_its_name[negative-length]",  # grounds
+    "test_applications.py::test_assistant_does_not_disturb_a_straight_stop",  # brake assistant
+    "test_cs_route.py::test_cs_route_reports_the_solver_counters",  # compiled Co-Simulation
+    "test_compiled_fmu.py::test_fmpy_master_runs_the_fmi2_me_fmu_to_the_closed_form",  # FMI 2.0 via fmpy
+    "test_user_library.py::test_the_users_shuttle_follows_eq_8[cs]",  # a user's model
+    "test_lint.py",
+    "test_library.py",
+    "test_result.py",
+    "test_oracles.py",
+)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Mark the fast tier's tests ``fast`` (see FAST)."""
+    for item in items:
+        nodeid = item.nodeid.removeprefix("tests/")
+        if any(nodeid == f or nodeid.startswith(f + "[") or nodeid.startswith(f + "::") for f in FAST):
+            item.add_marker(pytest.mark.fast)
+
+
 # --- workers: which tests share a process under pytest -n ------------------------------
 
 # The test files that read the examples' results through tests/simulations.py (one simulation per

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from harness.tmeasy import X_2NOM, X_NOM, Y_2NOM, Y_NOM, FZ_NOM, line_through, quadratic_through
+from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, line_through, quadratic_through
 
 IRW_RIG = "OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig"
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
@@ -206,16 +206,17 @@ class Reference:
         fy = f_ax * g["yr2"] + f_rl * g["xr2"]
         return dict(dx=dx, fx=fx.sum(), fy=fy.sum(), fz=g["fz"].sum(), f_ax=f_ax, f_rl=f_rl, **extra)
 
-    def run(self, t_end: float, samples: np.ndarray, keys: tuple[str, ...] = ("fx", "fy", "fz")) -> dict[str, np.ndarray]:
+    def run(self, t_end: float, samples: np.ndarray,
+            keys: tuple[str, ...] = ("fx", "fy", "fz")) -> dict[str, np.ndarray]:
         """Integrate piecewise between hand-overs (RHS discontinuities) and the ramp end."""
         breaks = np.unique(np.concatenate([[0.0, RAMP, t_end], handover_times(self.c.n, self.c.spin, t_end)]))
         x = self.initial_state()
         out: dict[str, list] = {k: [None] * samples.size for k in keys}
-        for t0, t1 in zip(breaks[:-1], breaks[1:]):
+        for t0, t1 in zip(breaks[:-1], breaks[1:], strict=False):
             if t1 - t0 < 1e-12:
                 continue
             # The right-hand side is evaluated strictly inside the piece, where it is smooth.
-            sol = solve_ivp(lambda t, y: self.contact(min(max(t, t0 + 1e-13), t1 - 1e-13), y)["dx"],
+            sol = solve_ivp(lambda t, y, t0=t0, t1=t1: self.contact(min(max(t, t0 + 1e-13), t1 - 1e-13), y)["dx"],
                             (t0, t1), x, method="Radau", rtol=1e-7, atol=1e-9, max_step=1e-3,
                             dense_output=True)
             assert sol.success, sol.message

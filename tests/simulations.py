@@ -22,7 +22,7 @@ def _frozen(values: Mapping[str, float] | None) -> tuple:
     return tuple(sorted((values or {}).items()))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _run(model: str, params: tuple, modifiers: tuple, stop_time: float | None) -> Result:
     options = routes.Options(stop_time=stop_time, params=dict(params), modifiers=dict(modifiers))
     return routes.simulate(model, ROUTE, options)

@@ -21,13 +21,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
+import simulations
 from conftest import write_package
+
 from harness import animate, cli, routes
 from harness.kinematics import KiwiGeometry, MecanumGeometry, finite_roller_factor
 from harness.result import Result
-
-import simulations
 
 PLATFORM_MODEL = "OmniWheels.Examples.MecanumZigzagRollers"
 RIG_MODEL = "OmniWheels.Wheels.Examples.MasslessRollerWheelOnRig"
@@ -387,7 +386,7 @@ def test_gif_plays_the_run(which: str, platform_run, rig_run, tmp_path: Path) ->
         for k in range(4):
             image.seek(k)
             frames.append(np.asarray(image.convert("RGB")))
-    assert all(not np.array_equal(a, b) for a, b in zip(frames, frames[1:]))
+    assert all(not np.array_equal(a, b) for a, b in zip(frames, frames[1:], strict=False))
     rep = ModelReport(model, animation=(tmp_path / "animations" / f"{model}.html", gif))
     lines = animation_lines(rep)
     assert f"(animations/{model}.gif)" in lines[0] and f"(animations/{model}.html)" in lines[-1]

@@ -24,13 +24,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import routes
 from harness.errors import SimulationError
 from harness.result import Result
 from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, quadratic_through
-
-import simulations
 
 APP = "OmniWheels.Applications.Examples."
 SWERVE = APP + "BrakeSwerve"
@@ -272,7 +271,8 @@ def test_too_weak_an_excitation_is_refused_not_estimated() -> None:
 
 LOAD_OFF_THE_CHASSIS = {
     "braking": (SWERVE, {"rLoad[1]": 0.8}, "rLoad = {0.8, 0.25, 0.4} m is invalid: the load must stand on the chassis"),
-    "estimation": (COG, {"rLoad[2]": -0.6}, "rLoad = {0.2, -0.6, 0.4} m is invalid: the load must stand on the chassis"),
+    "estimation": (COG, {"rLoad[2]": -0.6},
+                   "rLoad = {0.2, -0.6, 0.4} m is invalid: the load must stand on the chassis"),
 }
 
 
@@ -328,7 +328,7 @@ def user_cart(tmp_path_factory: pytest.TempPathFactory):
     for name, text in USER_PACKAGE.items():
         (folder / name).write_text(text)
 
-    @functools.lru_cache(maxsize=None)
+    @functools.cache
     def run(cut_wheel: int) -> Result:
         params = {f"frictionScale[{cut_wheel}]": 0.3} if cut_wheel else {}
         return routes.simulate("MyCarts.SlipCart", simulations.ROUTE,

@@ -16,6 +16,7 @@ from types import SimpleNamespace
 import fmpy
 import numpy as np
 import pytest
+from test_exporter_constructs import CASES, PACKAGE  # the construct models and their closed forms
 
 from harness import library, oracles
 from harness.cosim import simulate_cs, simulate_model_cs
@@ -23,7 +24,6 @@ from harness.errors import SimulationError
 from harness.fmu import build_compiled
 from harness.fmu.compiled import VERSIONS
 from harness.simulate import EventLog, SolverOptions, validate
-from test_exporter_constructs import CASES, PACKAGE  # the construct models and their closed forms
 
 VERIFICATION = [c.name for c in library.simulatable_models() if c.name.startswith("OmniWheels.Verification.")]
 TIGHT = 1e-10

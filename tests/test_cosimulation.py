@@ -17,10 +17,11 @@ from pathlib import Path
 import fmpy
 import numpy as np
 import pytest
+from conftest import write_package
+from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 from scipy.integrate import BDF
 
-from conftest import write_package
 from harness import cli, library, oracles
 from harness.fmu import build_compiled
 from harness.fmu.compiled import VERSIONS
@@ -224,7 +225,7 @@ def test_bad_input_from_a_master_is_an_error_naming_the_variable(version: str, c
             slave.enterInitializationMode(startTime=0.0, stopTime=2.0)
         slave.exitInitializationMode()
         _do_step(slave, version, 0.0, 0.5)
-        with pytest.raises(Exception):
+        with pytest.raises(FMICallException):
             if case in ("nan", "inf"):
                 _set_real(slave, version, [vr["u"]], [float(case)])
             elif case == "output":
@@ -329,7 +330,7 @@ POSE = ["x", "y", "psi"]
 def test_a_restored_cs_state_repeats_the_run_bit_for_bit(version: str, forklift) -> None:
     """To 2 s, save, on to 4 s; restore, on to 4 s again; and the serialized state in a fresh instance:
     the same values, bit for bit (CVODE's step history included)."""
-    command = dict(zip(("vx", "vy", "Omega"), COMMAND))
+    command = dict(zip(("vx", "vy", "Omega"), COMMAND, strict=False))
     a = _Api(forklift[version], version)
     a.initialize(4.0, command)
     a.steps(0.0, 2.0, 0.05, POSE)
@@ -385,7 +386,7 @@ def test_a_state_of_another_model_is_refused(forklift, small, capfd) -> None:
     a.initialize(2.0, {"u": 1.0})
     data = a.serialize(a.save())
     b = _Api(forklift["2.0"], "2.0")
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         b.deserialize(data)
     assert "a serialized FMU state of" in capfd.readouterr().out
 

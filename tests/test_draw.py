@@ -210,8 +210,9 @@ def test_connection_lines_end_on_their_connectors(model: str) -> None:
     for p in lines:
         assert p.connect is not None
         ends = [p.transform(p.item.points[0]), p.transform(p.item.points[-1])]
-        for end, connector in zip(ends, p.connect):
-            drawn = [q for pl in scene.items if pl.owner == connector and pl.kind == "connector" for q in _points_of(pl)]
+        for end, connector in zip(ends, p.connect, strict=False):
+            drawn = [q for pl in scene.items if pl.owner == connector and pl.kind == "connector"
+                     for q in _points_of(pl)]
             assert drawn, f"{model}: connector {connector} is not drawn"
             xs, ys = [q[0] for q in drawn], [q[1] for q in drawn]
             assert min(xs) - 0.5 <= end[0] <= max(xs) + 0.5 and min(ys) - 0.5 <= end[1] <= max(ys) + 0.5, (

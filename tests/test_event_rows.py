@@ -14,9 +14,9 @@ import math
 
 import numpy as np
 import pytest
+from roller_oracle import IRW_RIG, RAMP, Case, Reference, handover_times
 
 from harness.simulate import EventLog, simulate_model
-from roller_oracle import IRW_RIG, RAMP, Case, Reference, handover_times
 
 G = 9.81
 

@@ -17,15 +17,33 @@ import shutil
 
 import numpy as np
 import pytest
+from roller_oracle import (
+    CX,
+    CY,
+    CZ,
+    DZ,
+    HEIGHT,
+    IRW_RIG,
+    J_ROLLER,
+    MECANUM,
+    RAMP,
+    SRW_RIG,
+    Case,
+    R,
+    Reference,
+    fundamental_of_closed_form,
+    handover_times,
+    load_at,
+    resample,
+    revolution_mean,
+    ripple_height,
+)
 
 from harness import native
 from harness.cosim import simulate_model_cs
 from harness.errors import SimulationError
 from harness.simulate import EventLog, simulate_model
-from harness.tmeasy import X_2NOM, X_NOM, Y_2NOM, Y_NOM, FZ_NOM, Table, line_through, quadratic_through
-from roller_oracle import (CX, CY, CZ, DZ, HEIGHT, IRW_RIG, J_ROLLER, MECANUM, RAMP, SRW_RIG, Case, R, Reference,
-                           fundamental_of_closed_form, handover_times, load_at, resample, revolution_mean,
-                           ripple_height)
+from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, Table, line_through, quadratic_through
 
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs
 VARIANT_N = (6, 12)  # rigs with other roller counts, written into a copy of the library
@@ -128,7 +146,8 @@ SOURCE_BAD = {
     "rollerInertia_zero": "rollerInertia=0",
     "roller_table": "rollerData(yNom(sS=0.1))",
 }
-SOURCE_BAD_KEYS = {"nRollers_2": "nRollers_2", "rollers_without_ends": "rollers_without_ends", "R0_zero": "roller_radius_equals_wheel_radius",
+SOURCE_BAD_KEYS = {"nRollers_2": "nRollers_2", "rollers_without_ends": "rollers_without_ends",
+                   "R0_zero": "roller_radius_equals_wheel_radius",
                    "rollerInertia_zero": "rollerInertia_zero", "roller_table": "roller_table_invalid"}
 
 # Changed roller tables (each field of each table moved, within the valid ranges) for the tests

@@ -14,8 +14,15 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from harness.kinematics import (KiwiGeometry, LayoutGeometry, MecanumGeometry, finite_roller_factor, integrate_pose,
-                                triangle_wave, turn_while_translate)
+from harness.kinematics import (
+    KiwiGeometry,
+    LayoutGeometry,
+    MecanumGeometry,
+    finite_roller_factor,
+    integrate_pose,
+    triangle_wave,
+    turn_while_translate,
+)
 
 L, W, R = 0.5, 0.4, 0.1
 RNG = np.random.default_rng(20261215)
@@ -28,7 +35,7 @@ def no_slip_wheel_speeds(positions, roller_angles, drive_yaws, R, vx, vy, omega)
     v_c . e_fw = R*w*cos(delta), with v_c = (vx - omega*y_i, vy + omega*x_i).
     """
     out = []
-    for (x, y), delta, yaw in zip(positions, roller_angles, drive_yaws):
+    for (x, y), delta, yaw in zip(positions, roller_angles, drive_yaws, strict=False):
         vc = np.array([vx - omega * y, vy + omega * x])
         e_fw = np.array([math.cos(yaw + delta), math.sin(yaw + delta)])
         out.append(vc @ e_fw / (R * math.cos(delta)))

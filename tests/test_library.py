@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -208,7 +209,8 @@ def test_file_defines_the_class_it_is_named_after(path: Path) -> None:
     rel = path.relative_to(library.LIBRARY_ROOT.parent).with_suffix("")
     expected = ".".join(rel.parts[:-1]) if path.name == "package.mo" else ".".join(rel.parts)
     names = [c.name for c in scan_source(path.read_text(encoding="utf-8"), path)]
-    assert names and names[0] == expected, f"{path} should define {expected} (with the matching 'within'), found {names[:1]}"
+    assert names and names[0] == expected, \
+        f"{path} should define {expected} (with the matching 'within'), found {names[:1]}"
 
 
 # --- source hash ------------------------------------------------------------------------
@@ -223,3 +225,14 @@ def test_source_hash_tracks_changes(tmp_path: Path) -> None:
 
 
 # Units on every Real parameter and variable: the 'unit' rule of harness.lint (tests/test_lint.py).
+
+
+def test_the_readmes_pictures_are_in_the_repository() -> None:
+    """A new user on the repository page sees every picture: none points into the git-ignored build/."""
+
+    root = library.REPO_ROOT
+    text = (root / "README.md").read_text(encoding="utf-8")
+    pictures = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+    assert pictures
+    missing = [p for p in pictures if p.startswith("build/") or not (root / p).is_file()]
+    assert not missing, f"README pictures not in the repository: {missing}"

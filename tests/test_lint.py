@@ -146,7 +146,8 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
                                        f"replaceable L.Part a annotation {MARK}\n   "),
                               "constrainedby", "Examples/Run.mo"),
     "record_binding_and_field_modifiers": (
-        _replace("UseData.mo", 'parameter L.Data d(a=3) "Data";', f'parameter L.Data d = L.Data(a=3, b=2) "Data"; {MARK}'),
+        _replace("UseData.mo", 'parameter L.Data d(a=3) "Data";',
+                 f'parameter L.Data d = L.Data(a=3, b=2) "Data"; {MARK}'),
         "record-binding", "UseData.mo"),
     "record_field_modifiers_and_whole_binding": (
         _replace("Examples/Run.mo", "L.UseData u(d(b=4))", "L.UseData u(d=L.Data(a=1, b=4))"),
@@ -155,7 +156,8 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
         _replace("Examples/Run.mo", "s = if time > 0.5 then (if time < 0.7 then 1 else 0) else 0;",
                  f"s = if time > 0.5 and time < 0.7 then 1 else 0; {MARK}"), "event-condition", "Examples/Run.mo"),
     "event_condition_with_or_in_binding": (
-        _replace("Part.mo", 'L.Force f "Force";', f'L.Force f; L.Length z = if p.x < 0 or p.x > 1 then 1 else 0; {MARK}'),
+        _replace("Part.mo", 'L.Force f "Force";',
+                 f'L.Force f; L.Length z = if p.x < 0 or p.x > 1 then 1 else 0; {MARK}'),
         "event-condition", "Part.mo"),
     "missing_description": (_replace("Pin.mo", 'connector Pin "A mechanical pin"', f"connector Pin {MARK}"),
                             "documentation", "Pin.mo"),
@@ -231,8 +233,9 @@ def test_allowed_constructs_pass(make_library, case: str) -> None:
 
 
 def test_unreadable_class_is_a_finding_not_a_traceback(make_library) -> None:
-    root = make_library(_replace("Part.mo", 'Pin p "Pin" annotation (Placement(transformation(extent={{-10,-10},{10,10}})));',
-                                 'Pin p "Pin" annotation (Placement(transformation(extent={{-10,-10},{10,10}}));'))
+    root = make_library(_replace(
+        "Part.mo", 'Pin p "Pin" annotation (Placement(transformation(extent={{-10,-10},{10,10}})));',
+        'Pin p "Pin" annotation (Placement(transformation(extent={{-10,-10},{10,10}}));'))
     found = lint.lint(root)
     assert found and all(f.path.name == "Part.mo" for f in found)
 

@@ -11,12 +11,26 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from roller_oracle import (
+    CX,
+    CZ,
+    DZ,
+    HEIGHT,
+    IRW_RIG,
+    MECANUM,
+    RAMP,
+    SRW_RIG,
+    Case,
+    MasslessReference,
+    R,
+    energy_account,
+    handover_times,
+    revolution_mean,
+)
 
-from harness.errors import SimulationError
 from harness.cosim import simulate_model_cs
+from harness.errors import SimulationError
 from harness.simulate import EventLog, simulate_model
-from roller_oracle import (CX, CZ, DZ, HEIGHT, IRW_RIG, MECANUM, RAMP, SRW_RIG, Case, MasslessReference, R,
-                           energy_account, handover_times, revolution_mean)
 
 MASSLESS_RIG = "OmniWheels.Wheels.Examples.MasslessRollerWheelOnRig"
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs

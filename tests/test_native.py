@@ -36,7 +36,8 @@ def test_unknown_model_in_other_file(write_mo) -> None:
 def test_syntax_error_reports_model_and_rumoca_diagnostics(write_mo) -> None:
     path = write_mo(
         "Broken",
-        "package Broken\n  model M\n    Real w(start=0, fixed=true)\n  equation\n    der(w) = 1;\n  end M;\nend Broken;\n",
+        "package Broken\n  model M\n    Real w(start=0, fixed=true)\n  equation\n    der(w) = 1;\n"
+        "  end M;\nend Broken;\n",
     )
     with pytest.raises(CompileError) as info:
         native.simulate("Broken.M", library_file=path)

@@ -108,7 +108,7 @@ OSCILLATORS = {
 @pytest.mark.parametrize("case", OSCILLATORS)
 def test_damped_oscillator_ode_residual(case: str) -> None:
     p = OSCILLATORS[case]
-    f = lambda t: dict(zip(("q", "dq"), oracles.damped_oscillator(t, **p)))  # noqa: E731
+    f = lambda t: dict(zip(("q", "dq"), oracles.damped_oscillator(t, **p), strict=False))  # noqa: E731
     t = np.linspace(0.01, 3.0, 300)
     y, dy = f(t), _derivative(f, t, 1e-5)
     scale = abs(p["q0"]) * p["k"]

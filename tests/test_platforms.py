@@ -17,15 +17,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import library, routes
 from harness.errors import CompileError, SimulationError
-from harness.kinematics import (KiwiGeometry, LayoutGeometry, MecanumGeometry, finite_roller_factor,
-                                turn_while_translate)
+from harness.kinematics import KiwiGeometry, LayoutGeometry, MecanumGeometry, finite_roller_factor, turn_while_translate
 from harness.platforms import PLATFORM, evaluate, parameters_of, setup_of, wheel_signals
 from harness.simulate import simulate_model
-
-import simulations
 
 EX = "OmniWheels.Examples."
 G = 9.81
@@ -48,7 +46,7 @@ def run(model: str, params: dict | None = None, modifiers: dict | None = None, s
     return simulations.run(EX + model, params, modifiers, stop_time)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _setup(model: str, modifiers: tuple = ()):
     build = routes.prepare(EX + model, simulations.ROUTE, routes.Options(modifiers=dict(modifiers)))
     return setup_of(build.fmu)
@@ -564,7 +562,8 @@ def variants(tmp_path_factory) -> Path:
             "    wheelPositions={{-0.5, 0.4}, {0.5, 0.4}, {0.5, -0.4}, {-0.5, -0.4}}, wheelYaws=zeros(4),\n"
             "    rollerAngles={1, -1, 1, -1}*0.78539816339744830962);\n"
             "equation\n"
-            "  connect(command.vx, mecanum.vx); connect(command.vy, mecanum.vy); connect(command.Omega, mecanum.Omega);\n"
+            "  connect(command.vx, mecanum.vx); connect(command.vy, mecanum.vy);\n"
+            "  connect(command.Omega, mecanum.Omega);\n"
             "  connect(command.vx, layoutMecanum.vx); connect(command.vy, layoutMecanum.vy);\n"
             "  connect(command.Omega, layoutMecanum.Omega);\n"
             "  connect(command.vx, kiwi.vx); connect(command.vy, kiwi.vy); connect(command.Omega, kiwi.Omega);\n"

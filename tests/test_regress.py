@@ -13,12 +13,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import cli, regress
 from harness.errors import HarnessError
 from harness.result import Result
-
-import simulations
 
 EXAMPLES = regress.default_models()
 RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"

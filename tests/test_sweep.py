@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import math
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -19,7 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness import cli, library, platforms, sweep as sweep_module
+from harness import cli, library, platforms
+from harness import sweep as sweep_module
 from harness.cosim import simulate_cs
 from harness.errors import HarnessError
 from harness.fmu import build_compiled
@@ -164,7 +164,8 @@ def assert_ball_physics(table: Table, rel: float, interval: float = 0.001) -> No
     assert np.all(table["h.min"] >= -depth * (1 + rel)) and np.all(table["v.min"] >= -top_speed * (1 + rel))
 
 
-def assert_equals_serial(table: Table, fmu: Path, options: SolverOptions, params: list[str], outputs: list[str]) -> None:
+def assert_equals_serial(table: Table, fmu: Path, options: SolverOptions, params: list[str],
+                         outputs: list[str]) -> None:
     for row in table.rows:
         assert row["status"] == "ok", row
         alone = serial_row(fmu, options, {p: row[p] for p in params}, outputs)
@@ -183,7 +184,7 @@ def test_table_equals_serial_runs_and_the_closed_form(where: str, cluster: Clust
                   progress=False, **place)
     assert len(table) == 4 and list(table["case"]) == [0, 1, 2, 3]
     assert table.columns[:4] == ["case", "c", "h0", "status"]
-    assert sorted(zip(table["c"], table["h0"])) == [(1e4, 0.5), (1e4, 1.0), (1e5, 0.5), (1e5, 1.0)]
+    assert sorted(zip(table["c"], table["h0"], strict=False)) == [(1e4, 0.5), (1e4, 1.0), (1e5, 0.5), (1e5, 1.0)]
     assert_equals_serial(table, ball_fmu, ball_options(1.0), ["c", "h0"], ["h", "v"])
     assert_ball_physics(table, rel=1e-4)
     written = Table.read_csv(tmp_path / "results.csv")

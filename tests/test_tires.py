@@ -24,8 +24,24 @@ import pytest
 from harness import native
 from harness.errors import SimulationError
 from harness.simulate import simulate_model
-from harness.tmeasy import (CX, DX, FZ_NOM, R0, V_NUM, V_ROLL, X_2NOM, X_NOM, Y_2NOM, Y_NOM, Table,
-                            combined_force, line_through, quadratic_through, table_at, tmeasy_force)
+from harness.tmeasy import (
+    CX,
+    DX,
+    FZ_NOM,
+    R0,
+    V_NUM,
+    V_ROLL,
+    X_2NOM,
+    X_NOM,
+    Y_2NOM,
+    Y_NOM,
+    Table,
+    combined_force,
+    line_through,
+    quadratic_through,
+    table_at,
+    tmeasy_force,
+)
 
 PKG = "OmniWheels.Tires.Examples"
 CURVE = f"{PKG}.CharacteristicCurve"

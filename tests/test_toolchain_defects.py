@@ -185,8 +185,8 @@ def test_scanner_reads_a_file_with_a_byte_order_mark(tmp_path: Path) -> None:
     folder = tmp_path / "B"
     folder.mkdir()
     (folder / "package.mo").write_text("package B\nend B;\n", encoding="utf-8")
-    (folder / "M.mo").write_bytes("\ufeffwithin B;\nmodel M\n  Real x = time;\n  annotation(experiment(StopTime = 4));\n"
-                                  "end M;\n".encode("utf-8"))
+    (folder / "M.mo").write_bytes("\ufeffwithin B;\nmodel M\n  Real x = time;\n"
+                                  "  annotation(experiment(StopTime = 4));\nend M;\n".encode())
     assert native.experiment_of("B.M", library_file=folder / "package.mo").stop_time == 4
     # Rumoca 0.10.2 itself stops at the mark: the error says so and names the file
     with pytest.raises(CompileError, match=r"(?s)B\.M.*M\.mo.*byte-order mark"):

@@ -12,10 +12,10 @@ import math
 
 import numpy as np
 import pytest
+from roller_oracle import energy_account
 
 from harness.simulate import EventLog, simulate_model
 from harness.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
-from roller_oracle import energy_account
 
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
 REGULAR_RIG = "OmniWheels.Wheels.Examples.RegularWheelOnRig"

@@ -22,14 +22,13 @@ import math
 
 import numpy as np
 import pytest
+import simulations
 from scipy.integrate import solve_ivp
 
 from harness.errors import SimulationError
 from harness.result import Result
 from harness.simulate import simulate_model
 from harness.tmeasy import X_2NOM, X_NOM, table_at
-
-import simulations
 
 EX = "OmniWheels.Grounds.Examples."
 SLOPE = math.radians(10)
@@ -218,7 +217,7 @@ def test_a_wheel_over_a_step_loads_as_an_independent_integration_says(over_step:
                     method="LSODA", rtol=1e-10, atol=1e-12, max_step=2e-4, dense_output=True)
     t = np.linspace(0.0, 0.5, 2501)
     z_ref = sol.sol(t)
-    load_ref = np.array([rig_load(ti, *zi)[0] for ti, zi in zip(t, z_ref.T)])
+    load_ref = np.array([rig_load(ti, *zi)[0] for ti, zi in zip(t, z_ref.T, strict=False)])
     load = np.interp(t, over_step.time, series(over_step, "wheel.tire.fz"))
     assert load.max() == pytest.approx(load_ref.max(), rel=0.02)
     assert load.min() == pytest.approx(load_ref.min(), rel=0.02, abs=0.02 * load_ref.max())

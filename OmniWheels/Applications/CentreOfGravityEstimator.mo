@@ -117,7 +117,10 @@ equation
     + String(stopTime - startTime) + " s");
   assert(slipResolution > 0, "slipResolution = " + String(slipResolution) + " m/s is invalid: it must be > 0");
   gate = if time < startTime then 0 else if time < stopTime then 1 else 0;
-  der(window) = gate;
+  // The time in the window in closed form, not integrated: at an output instant every tool then
+  // reads the same value, and the switch to the estimate at window = minimumWindow falls on the
+  // same side of it in all of them.
+  window = noEvent(min(max(time - startTime, 0), stopTime - startTime));
   for i in 1:nWheels loop
     filterTimeConstant*der(wFiltered[i]) = w[i] - wFiltered[i];
     wDot[i] = (w[i] - wFiltered[i])/filterTimeConstant;

@@ -19,11 +19,11 @@ from pathlib import Path
 
 from harness import frontend, locks
 from harness.fmu import sundials
-from harness.fmu.compiled import CompiledInfo, compiled_cache_key, cvode_tag, export_compiled, paths_for, read_counts
 from harness.fmu.cache import DEFAULT_CACHE, BuildInfo, ExportOptions, read_resource
+from harness.fmu.compiled import CompiledInfo, compiled_cache_key, cvode_tag, export_compiled, paths_for, read_counts
 
-__all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource", "DEFAULT_CACHE",
-           "Modifiers"]
+__all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOptions", "read_resource",
+           "DEFAULT_CACHE", "Modifiers"]
 
 Modifiers = frontend.Modifiers
 

@@ -9,13 +9,18 @@ translator's object arrays.  ``A^n`` of a matrix is a matrix power.
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from harness.fmu.values import Value, fold as _fold, is_num as _is_num, map_elements as _map, \
-    modelica_string as _modelica_string, mx as _mx
+from harness.fmu.values import Value
+from harness.fmu.values import fold as _fold
+from harness.fmu.values import is_num as _is_num
+from harness.fmu.values import map_elements as _map
+from harness.fmu.values import modelica_string as _modelica_string
+from harness.fmu.values import mx as _mx
 
 _UNARY_MATH: dict[str, Callable[[Any], Any]] = {
     "sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "asin": ca.asin, "acos": ca.acos,
@@ -63,7 +68,8 @@ class Builtins:
             if not _is_num(n) or int(n) < 2:
                 raise self.unsupported(f"linspace(x1, x2, n) with n = {n} (n must be a constant >= 2)")
             k = int(n)
-            return np.array([_fold(lambda a, b: a + (b - a) * j / (k - 1), x1, x2) for j in range(k)], dtype=object)
+            return np.array([_fold(lambda a, b, j=j: a + (b - a) * j / (k - 1), x1, x2) for j in range(k)],
+                            dtype=object)
         if name == "skew":
             x = np.asarray(args[0], dtype=object).reshape(-1)
             return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]], dtype=object)
@@ -201,7 +207,7 @@ class Builtins:
 
     def matmul(self, a: np.ndarray, b: np.ndarray) -> Value:
         if a.ndim == 1 and b.ndim == 1:
-            terms = [_fold(lambda p, q: p * q, x, y) for x, y in zip(a, b)]
+            terms = [_fold(lambda p, q: p * q, x, y) for x, y in zip(a, b, strict=False)]
             return sum(terms[1:], terms[0]) if terms else 0.0
         out = np.dot(a, b)  # object arrays: uses the elements' * and +
         return out

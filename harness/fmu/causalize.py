@@ -133,7 +133,7 @@ def eliminate_alias_algebraics(flat: FlatModel) -> dict[str, ca.MX]:
 
     keep_eqs: list[ca.MX] = []
     keep_origin: list[str] = []
-    for eq, origin in zip(flat.equations, flat.equation_origin):
+    for eq, origin in zip(flat.equations, flat.equation_origin, strict=False):
         free = [v for v in ca.symvar(eq) if str(v) not in params]
         merged = False
         if 1 <= len(free) <= 2 and any(str(v) in algebraic for v in free):
@@ -151,7 +151,7 @@ def eliminate_alias_algebraics(flat: FlatModel) -> dict[str, ca.MX]:
         flat.scalars[name].role = "alias"
     flat.equations, flat.equation_origin = keep_eqs, keep_origin
     _substitute_all(flat, syms, vals)
-    return {str(s): v for s, v in zip(syms, vals)}
+    return {str(s): v for s, v in zip(syms, vals, strict=False)}
 
 
 def _merge(free, coeffs, offset, algebraic, by_name, parent, find) -> bool:
@@ -241,7 +241,7 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
     dropped: set[str] = set()
     keep_eqs: list[ca.MX] = []
     keep_origin: list[str] = []
-    for eq, origin in zip(flat.equations, flat.equation_origin):
+    for eq, origin in zip(flat.equations, flat.equation_origin, strict=False):
         if unknown_syms and ca.depends_on(eq, unknown_vec):
             keep_eqs.append(eq)
             keep_origin.append(origin)
@@ -286,8 +286,8 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
     if earlier and syms:
         names = list(earlier)
         rewritten = ca.substitute([earlier[n] for n in names], syms, vals)
-        earlier.update(zip(names, rewritten))
-    return {str(sym): val for sym, val in zip(syms[0::2], vals[0::2])}
+        earlier.update(zip(names, rewritten, strict=False))
+    return {str(sym): val for sym, val in zip(syms[0::2], vals[0::2], strict=False)}
 
 
 def _unknown_vector(flat: FlatModel) -> ca.MX:
@@ -337,7 +337,7 @@ def substitute_explicit_derivatives(flat: FlatModel) -> None:
     if not others:
         return
     rewritten = ca.substitute([flat.equations[k] for k in others], syms, vals)
-    for k, eq in zip(others, rewritten):
+    for k, eq in zip(others, rewritten, strict=False):
         flat.equations[k] = eq
 
 
@@ -427,8 +427,8 @@ def substitute_explicit_algebraics(flat: FlatModel, aliases: dict[str, ca.MX]) -
     if aliases:
         names = list(aliases)
         rewritten = ca.substitute([aliases[n] for n in names], syms, vals)
-        aliases.update(zip(names, rewritten))
-    aliases.update({str(sym): val for sym, val in zip(syms, vals)})
+        aliases.update(zip(names, rewritten, strict=False))
+    aliases.update({str(sym): val for sym, val in zip(syms, vals, strict=False)})
     return len(solved)
 
 

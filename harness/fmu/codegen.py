@@ -186,7 +186,8 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
             type=s.type)
     discrete_offset = len(variables)
     for m in upd.memory:
-        add(m.name, "discrete" if m.kind not in ("flag", "memory", "terminate", "relation") else "internal", start=m.start,
+        kind = "discrete" if m.kind not in ("flag", "memory", "terminate", "relation") else "internal"
+        add(m.name, kind, start=m.start,
             description=m.description, unit=m.unit, type=_TYPES.get(m.kind, "Real"))
     add(SOLVER_TOLERANCE, "solver", start=tolerance, description="Relative tolerance of CVODE (> 0)", unit="1")
     add(SOLVER_MAX_STEP, "solver", start=max_step, description="Maximum step of CVODE (> 0)", unit="s")
@@ -195,7 +196,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         add(s.name, "state", start=s.start, description=s.description or "", unit=s.unit, nominal=s.nominal)
     out_offset = len(variables)
     y: list[ca.MX] = []
-    for k, (s, e) in enumerate(zip(states, xdot)):
+    for k, (s, e) in enumerate(zip(states, xdot, strict=False)):
         add(f"der({s.name})", "derivative", state_of=state_offset + k, unit=rate_unit(s.unit),
             description=f"time derivative of {s.name}")
         y.append(e)
@@ -229,7 +230,7 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
         residuals.append((names, v.vr))
     monitor_slice = slice(monitor_first, len(y))
     indicator_offset = len(variables)
-    for k, (e, origin) in enumerate(zip(z, z_origin)):
+    for k, (e, origin) in enumerate(zip(z, z_origin, strict=False)):
         add(f"__event_indicator_{k}", "indicator", description=f"zero crossing of {origin}"[:200])
         y.append(e)
     n_out = len(y)
@@ -356,7 +357,7 @@ def _dependencies(variables: list[Variable], f: ca.Function, *, out_offset: int,
     def by_row(sp: ca.Sparsity | None) -> dict[int, list[int]]:
         rows: dict[int, list[int]] = {}
         if sp is not None:
-            for r, c in zip(*sp.get_triplet()):
+            for r, c in zip(*sp.get_triplet(), strict=False):
                 rows.setdefault(int(r), []).append(int(c))
         return rows
 

@@ -21,9 +21,9 @@ import tempfile
 import time
 import uuid
 import zipfile
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping
 from xml.sax.saxutils import quoteattr
 
 import fmpy
@@ -31,10 +31,10 @@ import fmpy
 from harness import __version__, library, locks
 from harness.errors import CompileError
 from harness.fmu import sundials
+from harness.fmu.cache import RESOURCE, ExportOptions, cache_key, model_identifier
 from harness.fmu.causalize import causalize
 from harness.fmu.codegen import ModelCode, Variable, generate
 from harness.fmu.dae import translate
-from harness.fmu.cache import RESOURCE, ExportOptions, cache_key, model_identifier
 
 RUNTIME = Path(__file__).parent / "runtime"
 REPOSITORY_LICENSE = library.REPO_ROOT / "LICENSE"
@@ -132,7 +132,7 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
                 for unit in ("jac", "model")]
         for src in ("ow_core", "ow_sparse", "ow_kernels", "ow_fmi2", "ow_fmi3"):
             _run(["gcc", *RUNTIME_CFLAGS, *includes, "-c", str(RUNTIME / f"{src}.c"), "-o", f"{src}.o"], work)
-        for unit, job in zip(("jac", "model"), jobs):
+        for unit, job in zip(("jac", "model"), jobs, strict=False):
             output, _ = job.communicate()
             if job.returncode != 0:
                 raise RuntimeError(f"$ gcc {unit}.c\n{output}"[-8000:])
@@ -143,9 +143,9 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
             # --exclude-libs keeps CVODE's symbols out of the dynamic table, so they cannot clash
             # with another SUNDIALS in the importing process (fmpy loads its own); -z defs makes
             # a missing symbol a link error instead of a load-time failure.
-            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o", "ow_core.o", "ow_sparse.o", "ow_kernels.o", f"ow_fmi{version[0]}.o",
-                  str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic", "-Wl,-z,defs",
-                  "-static-libgcc"], work)
+            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o", "ow_core.o", "ow_sparse.o", "ow_kernels.o",
+                  f"ow_fmi{version[0]}.o", str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic",
+                  "-Wl,-z,defs", "-static-libgcc"], work)
             binaries[version] = so
     except RuntimeError as error:
         raise CompileError(model, str(error), compiler="gcc (compiled FMU)") from None
@@ -248,7 +248,7 @@ def _variable_fmi3(v: Variable) -> str:
 
 def _metadata(description: str) -> str:
     """description, version, author, copyright, license and generationDateAndTime, as attributes."""
-    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
     return ((_attr("description", description) if description else "") + _attr("version", __version__)
             + _attr("author", AUTHOR) + _attr("copyright", f"Copyright (c) 2026, {AUTHOR}")
             + _attr("license", LICENSE) + _attr("generationDateAndTime", stamp))

@@ -26,8 +26,8 @@ from __future__ import annotations
 import itertools
 import math
 import re
-from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
+from collections.abc import Callable, Mapping
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -35,9 +35,16 @@ import numpy as np
 from harness.errors import CompileError, UnsupportedConstructError
 from harness.fmu import hybrid
 from harness.fmu.builtins import Builtins
-from harness.fmu.flat import (SAMPLE_TOLERANCE, Assertion, Branch, Discrete, FlatModel, Reinit, Scalar, ZeroCrossing)
-from harness.fmu.values import Value, depends as _depends, fold as _fold, if_else as _if_else, is_num as _is_num, \
-    logic_and as _and, logic_not as _not, map_elements as _map, mx as _mx
+from harness.fmu.flat import SAMPLE_TOLERANCE, Assertion, Branch, Discrete, FlatModel, Reinit, Scalar, ZeroCrossing
+from harness.fmu.values import Value
+from harness.fmu.values import depends as _depends
+from harness.fmu.values import fold as _fold
+from harness.fmu.values import if_else as _if_else
+from harness.fmu.values import is_num as _is_num
+from harness.fmu.values import logic_and as _and
+from harness.fmu.values import logic_not as _not
+from harness.fmu.values import map_elements as _map
+from harness.fmu.values import mx as _mx
 
 SCHEMA_VERSION = 43
 
@@ -66,7 +73,7 @@ _SLOT_OPEN, _SLOT_CLOSE = "\x02", "\x03"
 
 
 def _element(value: Any, idx: tuple, shape: tuple) -> Any:
-    """Element ``idx`` of an attribute's value for an array variable of ``shape`` (a scalar value is every element's)."""
+    """Element ``idx`` of an attribute's value for an array variable of ``shape`` (a scalar is every element's)."""
     if isinstance(value, np.ndarray):
         return value[idx] if value.shape == shape else value.flat[0]
     return value
@@ -92,7 +99,8 @@ class Translator(Builtins):
         version = dae.get("schema_version")
         if version != SCHEMA_VERSION:
             raise UnsupportedConstructError(
-                model, f"Rumoca DAE schema version {version} (the exporter reads version {SCHEMA_VERSION}; pin rumoca==0.10.2)")
+                model, f"Rumoca DAE schema version {version} (the exporter reads version {SCHEMA_VERSION}; "
+                "pin rumoca==0.10.2)")
         self.s = dae["storage"]
         self.sources = {f[0]: (f[1], f[2]) for f in dae.get("source_map", {}).get("files", [])}
         ex = self.s["expressions"]
@@ -349,7 +357,8 @@ class Translator(Builtins):
         if i in self.var_values:
             return self.var_values[i]
         if self.param_state.get(i) == "busy":
-            raise self.unsupported(f"cyclic parameter binding of {self.variables[i]['name']}", [self.variables[i]["name"]])
+            name = self.variables[i]["name"]
+            raise self.unsupported(f"cyclic parameter binding of {name}", [name])
         self.param_state[i] = "busy"
         var = self.variables[i]
         attrs = var["attributes"]
@@ -559,7 +568,7 @@ class Translator(Builtins):
                 values.append(self.eval(ops[-1], {**env, "__guard__": _and(guard_before, reached)}, no_event))
                 conds.append(True)
         result = values[-1]
-        for cond, value in zip(reversed(conds[:-1]), reversed(values[:-1])):
+        for cond, value in zip(reversed(conds[:-1]), reversed(values[:-1]), strict=False):
             result = _if_else(cond, value, result)
         return result
 
@@ -801,7 +810,7 @@ class Translator(Builtins):
                 # Rumoca folds if-statements into conditional right-hand sides; the
                 # assignments of a group read the values from before the group.
                 values = [self.eval(a["rhs"], env, True) for a in body["assignments"]]
-                for a, v in zip(body["assignments"], values):
+                for a, v in zip(body["assignments"], values, strict=False):
                     env["__values__"][a["target"]] = v
             elif kind == "for":
                 for binders in self.domain_bindings(body["domain"]):

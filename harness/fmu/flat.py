@@ -202,8 +202,8 @@ class FlatModel:
         for d in self.discrete.values():
             for b in d.branches:
                 b.value = next(it)
-        for a in self.atoms:
-            a.expression = next(it)
+        for atom in self.atoms:
+            atom.expression = next(it)
         self.rates = [(r, next(it)) for r, _ in self.rates]
 
 

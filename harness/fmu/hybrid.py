@@ -27,7 +27,8 @@ import casadi as ca
 import numpy as np
 
 from harness.fmu.flat import Branch, Terminate, Translation, Trigger, WhenAtom
-from harness.fmu.values import is_num as _is_num, mx as _mx
+from harness.fmu.values import is_num as _is_num
+from harness.fmu.values import mx as _mx
 
 
 def trigger_of(tr: Translation, c: int) -> int:
@@ -109,11 +110,11 @@ def build_owners(tr: Translation) -> None:
             values = branch["values"]
             if len(values) != len(targets):
                 raise tr.unsupported(f"a discrete equation with {len(values)} values for {len(targets)} targets")
-            for target, item in zip(targets, values):
+            for target, item in zip(targets, values, strict=False):
                 var = tr.variables[target]
                 shape = tr.shape(var)
                 value = tr.eval(item["value"], {"__discrete__": True})
-                for (_, ename), v in zip(tr.element_names(var["name"], shape), _elements(value, shape)):
+                for (_, ename), v in zip(tr.element_names(var["name"], shape), _elements(value, shape), strict=False):
                     d = tr.flat.discrete[ename]
                     d.branches.append(Branch(trigger, _as_discrete(tr, v, d.kind, where), where))
     tr.current_where = ""
@@ -138,7 +139,7 @@ def build_discrete_reals(tr: Translation) -> None:
         lhs = _span_text(tr, span)
         for r in (residual.flat if isinstance(residual, np.ndarray) else [residual]):
             equations.append((_mx(r), where, trigger, lhs))
-    for (r, where, trigger, _), d in zip(equations, _match(tr, equations, pres)):
+    for (r, where, trigger, _), d in zip(equations, _match(tr, equations, pres), strict=False):
         coef = ca.jacobian(r, d.symbol)
         if ca.depends_on(coef, d.symbol) or (not ca.symvar(coef) and float(ca.evalf(coef)) == 0.0):
             raise tr.unsupported(f"a discrete Real equation nonlinear in {d.name}", [d.name], where=where)

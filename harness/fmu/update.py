@@ -119,7 +119,7 @@ def build(flat: FlatModel, state_names: list[str], resolve: Callable[[ca.MX], ca
         held_syms = [discrete[k].symbol for k in relations]
         held_pres = [discrete[k].pre for k in relations]
         new = ca.substitute([values[k] for k in relations], held_syms, held_pres)
-        for k, v in zip(relations, new):
+        for k, v in zip(relations, new, strict=False):
             values[k] = v
     if current:
         values = _settle_order(flat, discrete, values)
@@ -196,7 +196,7 @@ def _settle_order(flat: FlatModel, discrete: list, values: list[ca.MX]) -> list[
         if not ca.depends_on(ca.vertcat(*values), current):
             return values
         values = ca.substitute(values, [d.symbol for d in discrete], values)
-    loop = [d.name for d, v in zip(discrete, values) if ca.depends_on(v, current)]
+    loop = [d.name for d, v in zip(discrete, values, strict=False) if ca.depends_on(v, current)]
     raise UnsupportedConstructError(
         flat.name, "discrete variables whose equations read each other's new values in a loop (break it with "
         f"pre(); {discrete[0].origin})", loop)
@@ -208,7 +208,7 @@ def _reinit(flat: FlatModel, state_names: list[str], fire: list[ca.MX], values: 
     symbols = {s.name: s.symbol for s in flat.of_role("state")}
     for name in state_names:
         x_new.append(symbols[name])
-    for r, value in reversed(list(zip(flat.reinits, values))):
+    for r, value in reversed(list(zip(flat.reinits, values, strict=False))):
         if r.state not in index:
             raise UnsupportedConstructError(flat.name, f"reinit of {r.state}, which is no state of the exported "
                                             "model (an alias of other states)", [r.state])

@@ -7,7 +7,8 @@ rest; these helpers apply an operation to either kind, elementwise over arrays.
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import casadi as ca
 import numpy as np
