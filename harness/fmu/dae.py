@@ -72,6 +72,13 @@ WHILE_LIMIT = 10_000  # iterations of a while-loop in a function that the transl
 _SLOT_OPEN, _SLOT_CLOSE = "\x02", "\x03"
 
 
+def _crossing(x: Value, y: Value, op: str) -> ca.MX:
+    """The crossing function g of the relation ``x op y``, oriented so that the relation holds for g > 0
+    (g >= 0 for the non-strict ones)."""
+    return _mx(_fold(lambda p, q: p - q, x, y) if op in ("greater", "greater_equal")
+               else _fold(lambda p, q: q - p, x, y))
+
+
 def _element(value: Any, idx: tuple, shape: tuple) -> Any:
     """Element ``idx`` of an attribute's value for an array variable of ``shape`` (a scalar is every element's)."""
     if isinstance(value, np.ndarray):
@@ -696,8 +703,7 @@ class Translator(Builtins):
         placeholder for dg/dt, which the event update fills in once the
         derivatives are known (:attr:`FlatModel.rates`).
         """
-        g = _mx(_fold(lambda p, q: p - q, x, y) if op in ("greater", "greater_equal")
-                else _fold(lambda p, q: q - p, x, y))
+        g = _crossing(x, y, op)
         known = {str(v) for v in self.flat.known_symbols()}
         if all(str(v) in known for v in ca.symvar(g)):
             return plain  # changes at events only
@@ -717,13 +723,9 @@ class Translator(Builtins):
         back to the event carries the other branch's slope (the kiwi on a slope
         was 3 % of range off at the end of its speed ramp).
         """
-        g = _mx(_fold(lambda p, q: p - q, x, y) if op in ("greater", "greater_equal")
-                else _fold(lambda p, q: q - p, x, y))
-        fixed = {str(v) for v in self.flat.known_symbols()}
-        if all(str(v) in fixed or (self.flat.scalars.get(str(v)) is not None
-                                   and self.flat.scalars[str(v)].role in ("parameter", "dependent"))
-               for v in ca.symvar(g)):
-            return plain  # changes at events only anyway
+        g = _crossing(x, y, op)
+        if self.constant_between_events(g):
+            return plain
         strict = op in ("greater", "less")
         key = f"{'>' if strict else '>='} {g}"
         held = self.frozen_relations.get(key)
@@ -742,15 +744,18 @@ class Translator(Builtins):
     def _bad(self, op: str) -> Value:
         raise self.unsupported(f"binary operator '{op}'")
 
+    def constant_between_events(self, expr: ca.MX) -> bool:
+        """Whether ``expr`` reads only parameters and discrete values: a relation of it never switches between
+        events."""
+        fixed = {str(v) for v in self.flat.known_symbols()}
+        return all(str(v) in fixed or (self.flat.scalars.get(str(v)) is not None
+                                       and self.flat.scalars[str(v)].role in ("parameter", "dependent"))
+                   for v in ca.symvar(expr))
+
     def add_crossing(self, x: Value, y: Value, origin: str) -> None:
         expr = _fold(lambda p, q: p - q, x, y)
-        if not _depends(expr):
+        if not _depends(expr) or self.constant_between_events(_mx(expr)):
             return
-        fixed = {str(v) for v in self.flat.known_symbols()}
-        if all(str(v) in fixed or (self.flat.scalars.get(str(v)) is not None
-                                   and self.flat.scalars[str(v)].role in ("parameter", "dependent"))
-               for v in ca.symvar(expr)):
-            return  # a relation of parameters and discrete values never switches between events
         key = str(expr)
         if key in self.crossing_keys:
             return
