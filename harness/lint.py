@@ -599,7 +599,9 @@ def _constructors(masked: str, start: int, end: int) -> Iterable[tuple[int, int]
         i = close
 
 
-_FOR_TOKENS = re.compile(r"\bend\s+for\b|\bfor\b")
+# 'end for', or the 'for' of a for-equation: one whose 'loop' comes before the next ';' or brace (a
+# comprehension's 'for', as in {f(i) for i in 1:n}, has none and opens nothing)
+_FOR_TOKENS = re.compile(r"\bend\s+for\b|\bfor\b(?=[^;{}]*\bloop\b)")
 
 
 def _for_loops(masked: str, start: int, end: int) -> Iterable[tuple[int, int]]:

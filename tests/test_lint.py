@@ -182,6 +182,13 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
             'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
             'annotation (Placement(transformation(extent={{-10,20},{10,40}})));').replace(
             "p.x = x0;", f"p.x = {{q.x, x0}}*{{1, 0}}; {MARK}")}, "outer-in-array", "Part.mo"),
+    "outer_in_for_after_a_comprehension": ({  # a comprehension's 'for' opens no for-equation
+        "Part.mo": GOOD["Part.mo"].replace(
+            'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
+            'annotation (Placement(transformation(extent={{-10,20},{10,40}})));').replace(
+            "p.x = x0;", f"p.x = x0 + 0*sum({{i for i in 1:2}});\n  for i in 1:1 loop\n"
+            f"    f = k*p.f + 0*q.x; {MARK}\n  end for;").replace("  f = k*p.f;\n", "", 1)},
+        "outer-in-array", "Part.mo"),
     "outer_in_for": ({
         "Part.mo": GOOD["Part.mo"].replace(
             'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
