@@ -37,6 +37,7 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
+from harness import routes
 from harness.errors import HarnessError
 from harness.kinematics import finite_roller_factor, integrate_pose
 from harness.result import Result
@@ -303,8 +304,6 @@ def animate(model: str, out_dir: Path, *, route: str = "cs", library_file: Libra
             stop_time: float | None = None, fps: float = DEFAULT_FPS,
             params: dict[str, float] | None = None) -> Animation:
     """Build and simulate ``model`` on ``route`` and write ``out_dir/<model>.html``."""
-    from harness import routes
-
     if route not in ("cs", "fmu"):
         raise NotAnimatableError(f"animate runs the cs or the fmu route (it reads the geometry from the FMU), "
                                  f"not {route!r}")
@@ -313,7 +312,7 @@ def animate(model: str, out_dir: Path, *, route: str = "cs", library_file: Libra
     build = routes.prepare(model, route, options)
     assert build.fmu is not None
     kind_of(build.fmu, model)  # before the simulation: a model that cannot be drawn is told at once
-    result = routes.simulate(model, route, options)
+    result = routes.simulate(build, route, options)
     scene = scene_of(build.fmu, result, model=model, params=params, fps=fps)
     path = write_page(scene, Path(out_dir) / f"{model}.html")
     return Animation(path, scene.kind, len(scene.time), path.stat().st_size, time.perf_counter() - t0)

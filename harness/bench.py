@@ -43,9 +43,10 @@ import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
-from harness import library, platforms, routes
+from harness import frontend, library, platforms, routes
 from harness.cosim import simulate_cs
 from harness.errors import HarnessError
+from harness.fmu import read_resource
 from harness.kinematics import (
     MecanumGeometry,
     finite_roller_factor,
@@ -89,9 +90,9 @@ class Row:
         return None if not self.wall_s else self.model_time / self.wall_s
 
 
-def _timed(model: str, route: str, options: routes.Options) -> tuple[float, object]:
+def _timed(build: routes.Build, options: routes.Options) -> tuple[float, object]:
     t0 = time.perf_counter()
-    result = routes.simulate(model, route, options)
+    result = routes.simulate(build, build.route, options)
     wall = time.perf_counter() - t0
     return float(result.stats.get("integration_seconds", wall)), result
 
@@ -120,7 +121,7 @@ def measure(model: str, route: str, repeat: int, options: routes.Options, stop_t
         row.states, row.event_indicators = build.states, build.event_indicators
         walls, result = [], None
         for _ in range(repeat):
-            wall, result = _timed(model, route, options)
+            wall, result = _timed(build, options)
             walls.append(wall)
         row.wall_s = statistics.median(walls)
         row.stats = {k: float(v) for k, v in getattr(result, "stats", {}).items()}
@@ -143,8 +144,6 @@ __all__ = ["END_RADIUS_SHARE", "sweep_modifiers", "main"]
 
 def sweep(counts: list[int], repeat: int) -> list[dict]:
     """cs-route cost of the individual-roller forklift against nRollers."""
-    from harness import frontend
-
     out = []
     defaults = frontend.parameter_values(SWEEP_MODEL)
     for n in counts:
@@ -288,14 +287,12 @@ def summary_table(rows: dict[tuple[str, str], Row], mujoco: list[dict]) -> list[
 def profile(model: str, repeat: int, stop_time: float | None) -> dict:
     """Where one cs-route run's time goes, from the runtime's counters (``solver.odeSeconds``,
     ``solver.jacobianSeconds``) and a second run that records the states only (the output's share)."""
-    from harness.fmu import read_resource
-
     options = routes.Options(stop_time=stop_time)
     build = routes.prepare(model, "cs", options)
     states = list((read_resource(build.fmu) or {}).get("states", []))
-    runs = [routes.simulate(model, "cs", options).stats for _ in range(max(1, repeat))]
+    runs = [routes.simulate(build, "cs", options).stats for _ in range(max(1, repeat))]
     median = sorted(runs, key=lambda st: st["integration_seconds"])[len(runs) // 2]
-    quiet = statistics.median(routes.simulate(model, "cs", replace(options, outputs=states)).stats[
+    quiet = statistics.median(routes.simulate(build, "cs", replace(options, outputs=states)).stats[
         "integration_seconds"] for _ in range(max(1, repeat)))
     total = median["integration_seconds"]
     counted = median["odeSeconds"] + median["jacobianSeconds"]

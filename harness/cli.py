@@ -12,8 +12,15 @@ import sys
 import time
 from pathlib import Path
 
-from harness import om_check, routes
+from harness import frontend, library, lint, om_check, regress, routes, simulate, sweep, userlib
+from harness.animate import animate
+from harness.cosim import simulate_cs
 from harness.errors import HarnessError
+from harness.fmu import build_compiled, file_stem
+from harness.fmu.exported import describe, export_fmu
+from harness.report import run_demo
+from harness.result import Result
+from harness.svg import write
 
 LIBRARY_HELP = ("a library of your own that the model is in or uses: a .mo file or a package folder (repeatable); "
                 "OmniWheels stays loaded, and a top-level package named by the model is also looked for on the "
@@ -49,7 +56,6 @@ def _is_fmu_file(name: str) -> bool:
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from harness import library, userlib
 
     if args.library:
         libraries = [userlib.open_library(path) for path in args.library]
@@ -65,21 +71,17 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def cmd_build(args: argparse.Namespace) -> int:
-    from harness.fmu import build_compiled
-    from harness.simulate import check_valid
 
     compiled = build_compiled(args.model, force=args.force, library_file=args.library or None)
     state = "cached" if compiled.cached else f"built in {compiled.seconds:.2f} s"
     for version, fmu in compiled.fmus.items():
-        check_valid(fmu)
+        simulate.check_valid(fmu)
         print(f"{args.model}: FMI {version} ME+CS {fmu} ({state})")
     return 0
 
 
 def cmd_info(args: argparse.Namespace) -> int:
     """What a master sees of a model's FMU or of a given .fmu file: interfaces, inputs, outputs, parameters."""
-    from harness.fmu import build_compiled
-    from harness.fmu.exported import describe
 
     if _is_fmu_file(args.model):
         fmu = Path(args.model)
@@ -90,39 +92,29 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from harness.fmu.exported import describe, export_fmu
-    from harness.simulate import check_valid
 
     fmu = export_fmu(args.model, args.fmi_version, args.out, library_file=args.library or None)
-    check_valid(fmu)
+    simulate.check_valid(fmu)
     print("\n".join(describe(fmu)))
     return 0
 
 
-def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float]):  # noqa: ANN202 - a Result
+def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float]) -> Result:
     """A given .fmu file on the cs route (its Co-Simulation interface) or the fmu route (Model Exchange)."""
-    from fmpy import read_model_description
-
-    from harness.cosim import simulate_cs
-    from harness.simulate import SolverOptions, simulate_fmu
-
     if args.route not in ("fmu", "cs"):
         raise UsageError(f"an FMU file is simulated on the fmu or the cs route, not {args.route!r}")
     fmu = Path(args.model)
-    exp = read_model_description(str(fmu)).defaultExperiment
-    start = args.start_time if args.start_time is not None else float(getattr(exp, "startTime", None) or 0.0)
-    stop = args.stop_time if args.stop_time is not None else float(getattr(exp, "stopTime", None) or start + 1.0)
-    options = SolverOptions(start_time=start, stop_time=stop,
-                            output_interval=args.output_interval or (float(exp.stepSize) if exp and exp.stepSize
-                                                                     else None),
-                            tolerance=args.tolerance or (float(exp.tolerance) if exp and exp.tolerance else 1e-6),
-                            max_step=args.max_step)
-    run = simulate_cs if args.route == "cs" else simulate_fmu
-    return run(fmu, options, start_values=params, outputs=args.output_variables, model=fmu.stem)
+    try:
+        t0, t1, dt, rtol = simulate.experiment_of(fmu).resolve(args.start_time, args.stop_time, args.output_interval,
+                                                               args.tolerance)
+    except ValueError as exc:
+        raise UsageError(f"{fmu}: {exc}") from None
+    run = simulate_cs if args.route == "cs" else simulate.simulate_fmu
+    return run(fmu, simulate.SolverOptions(t0, t1, dt, rtol, args.max_step), start_values=params,
+               outputs=args.output_variables, model=fmu.stem)
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    from harness.fmu import file_stem
 
     params = _params(args.param, args.start_value)
     if args.output_variables and args.route not in ("fmu", "cs"):
@@ -138,9 +130,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                                  interval=args.output_interval, tolerance=args.tolerance, max_step=args.max_step,
                                  params=params, outputs=args.output_variables, fmi_version=args.fmi_version,
                                  library_file=args.library or None)
-        routes.prepare(args.model, args.route, options)  # so that the time below is the simulation's
+        build = routes.prepare(args.model, args.route, options)  # so that the time below is the simulation's
         t0 = time.perf_counter()
-        result = routes.simulate(args.model, args.route, options)
+        result = routes.simulate(build, args.route, options)
         stem = file_stem(args.model)
     seconds = time.perf_counter() - t0
     if args.output_file is not None:
@@ -167,9 +159,6 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     if args.route == "openmodelica":
         return om_check.main(args.models or None, args.time_limit)
-    from harness import frontend, library, userlib
-    from harness.fmu import build_fmu
-    from harness.simulate import SolverOptions, check_valid, simulate_fmu
 
     libraries = args.library or None
     if args.models:
@@ -184,14 +173,14 @@ def cmd_check(args: argparse.Namespace) -> int:
         prefix = f"[{k}/{len(models)}] {model}"
         print(f"{prefix} ...", end=" ", flush=True)
         try:
-            info = build_fmu(model, library_file=libraries)
-            check_valid(info.fmu)
+            spec = frontend.resolve(model, libraries)
+            build = routes.prepare(spec, "fmu", routes.Options(library_file=libraries))
+            assert build.fmu is not None
+            simulate.check_valid(build.fmu)
             cls = frontend.find_class(model, libraries)
-            exp = cls.experiment if cls is not None else None
-            if exp is not None:
-                simulate_fmu(info.fmu, SolverOptions(exp.start_time, exp.stop_time, exp.interval, exp.rtol),
-                             model=model)
-            print("ok" + (" (cached)" if info.cached else f" ({info.seconds:.1f} s)"))
+            if cls is not None and cls.experiment is not None:  # a model without one has nothing to run
+                routes.simulate(build, "fmu")
+            print("ok" + (" (cached)" if build.cached else f" ({build.seconds:.1f} s)"))
         except HarnessError as error:
             failures += 1
             print("FAILED")
@@ -201,13 +190,11 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_lint(args: argparse.Namespace) -> int:
-    from harness import lint
 
     return lint.main(args.root, args.rule or None)
 
 
 def cmd_draw(args: argparse.Namespace) -> int:
-    from harness.svg import write
 
     layers = ("icon", "diagram") if args.layer == "both" else (args.layer,)
     for model in args.models:
@@ -217,7 +204,6 @@ def cmd_draw(args: argparse.Namespace) -> int:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from harness.report import run_demo
 
     ok = run_demo(Path(args.out), args.models or None)
     return 0 if ok is not False else 1
@@ -235,7 +221,6 @@ def _frame_rate(text: str) -> float:
 
 
 def cmd_animate(args: argparse.Namespace) -> int:
-    from harness.animate import animate
 
     animation = animate(args.model, Path(args.out), route=args.route, library_file=args.library or None,
                         stop_time=args.stop_time, fps=args.fps, params=_params(args.param))
@@ -244,23 +229,12 @@ def cmd_animate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _simulator(route: str):
-    """``simulate(model, tolerance=...) -> Result`` on the named route, with the experiment's other settings."""
-    if route == "cs":
-        from harness.cosim import simulate_model_cs
-        return simulate_model_cs
-    from harness.simulate import simulate_model
-    return simulate_model
-
-
 def cmd_regress(args: argparse.Namespace) -> int:
-    from harness import regress
 
     models = args.models or regress.default_models()
-    simulate = _simulator(args.route)
     if args.update:
         for model in models:
-            csv, changes = regress.update(model, simulate, route=args.route)
+            csv, changes = regress.update(model, route=args.route)
             worst = max(changes, key=lambda c: c.relative, default=None)
             moved = (f"largest change {worst.relative:.3g} of its range in {worst.signal} at t = {worst.at_time:g} s"
                      if worst else "new reference")
@@ -270,7 +244,7 @@ def cmd_regress(args: argparse.Namespace) -> int:
     print(f"{'model':58s} {'signals':>7s} {'largest difference (of range)':>30s}  status")
     for model in models:
         try:
-            outcome = regress.check(model, simulate(model), plot_dir=Path(args.plots))
+            outcome = regress.check(model, routes.simulate(model, args.route), plot_dir=Path(args.plots))
         except HarnessError as error:
             failed += 1
             print(f"{model:58s} {'-':>7s} {'-':>30s}  ERROR: {error}")
@@ -288,7 +262,6 @@ def cmd_regress(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from harness import sweep
 
     params: dict[str, str] = {}
     for pair in args.param:

@@ -31,7 +31,6 @@ from harness.fmu.cache import read_resource
 from harness.fmu.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.result import Result
 from harness.simulate import EventLog, SolverOptions, warning_text
-from harness.userlib import LibraryPaths
 
 ROUTE = "cs"
 _EXCLUDED_KINDS = ("parameter", "calculatedParameter", "independent")
@@ -298,32 +297,3 @@ def _statistics(fmi: _CoSimulation, variables) -> dict[str, float]:
     stats = {n.split(".", 1)[1]: float(c) for n, c in zip(STATISTICS, counts, strict=False)}
     stats.update({n.split(".", 1)[1]: float(s) for n, s in zip(SOLVER_SECONDS, seconds, strict=False)})
     return stats
-
-
-def simulate_model_cs(
-    model: str,
-    *,
-    stop_time: float | None = None,
-    start_time: float | None = None,
-    interval: float | None = None,
-    tolerance: float | None = None,
-    max_step: float | None = None,
-    params: Mapping[str, float] | None = None,
-    library_file: LibraryPaths = None,
-    events: EventLog | None = None,
-    outputs: list[str] | None = None,
-    version: str = "3.0",
-    modifiers: Mapping[str, float] | None = None,
-) -> Result:
-    """Build (or reuse) the compiled FMUs of ``model`` and run one; defaults from its experiment annotation."""
-    from harness import frontend
-    from harness.fmu import build_compiled
-
-    try:
-        t0, t1, dt, rtol = frontend.experiment_of(model, library_file=library_file).resolve(
-            start_time, stop_time, interval, tolerance)
-    except ValueError as exc:
-        raise SimulationError(model, ROUTE, str(exc)) from None
-    info = build_compiled(model, library_file=library_file, modifiers=modifiers)
-    options = SolverOptions(t0, t1, dt, rtol, max_step)
-    return simulate_cs(info.fmu(version), options, start_values=params, model=model, events=events, outputs=outputs)

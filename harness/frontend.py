@@ -24,17 +24,18 @@ import subprocess
 import sys
 import tempfile
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
 import rumoca
 
 from harness import library, userlib
-from harness.errors import CompileError, HarnessError, UnknownModelError
+from harness.errors import CompileError, HarnessError, SimulationError, UnknownModelError
 from harness.mo_scan import Experiment, LibraryScanError, ModelicaClass, read_source
 from harness.userlib import LibraryPaths, Sources
 
-__all__ = ["LibraryPaths", "class_description", "dae", "experiment_of", "find_class", "load", "parameter_values",
-           "source_key"]
+__all__ = ["LibraryPaths", "ModelSpec", "class_description", "dae", "experiment_of", "find_class", "load",
+           "parameter_values", "resolve", "source_key"]
 
 Modifiers = Mapping[str, float]
 """Values of structural parameters (array sizes such as nRollers), fixed when a model is compiled."""
@@ -314,6 +315,38 @@ def experiment_of(model: str, *, library_file: LibraryPaths = None) -> Experimen
     """The experiment annotation of *model*, or the Modelica defaults when it has none."""
     cls = _find(model, library_file)
     return (cls.experiment if cls is not None else None) or Experiment()
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """A model resolved once: its name, the library that holds it, and its experiment annotation.
+
+    Every route takes one (:func:`harness.routes.prepare`): the experiment is
+    read here and nowhere else on the way to a result.
+    """
+
+    name: str
+    experiment: Experiment
+    library_file: LibraryPaths = None
+
+    def window(self, route: str, start_time: float | None = None, stop_time: float | None = None,
+               interval: float | None = None, tolerance: float | None = None) -> tuple[float, float, float, float]:
+        """(start, stop, output interval, tolerance): the overrides given, else the experiment's.
+
+        Raises :class:`~harness.errors.SimulationError` on ``route`` for an
+        empty span or a non-positive interval or tolerance.
+        """
+        try:
+            return self.experiment.resolve(start_time, stop_time, interval, tolerance)
+        except ValueError as exc:
+            raise SimulationError(self.name, route, str(exc)) from None
+
+
+def resolve(model: str | ModelSpec, library_file: LibraryPaths = None) -> ModelSpec:
+    """*model* as a :class:`ModelSpec` (a spec as it is); UnknownModelError for a name that no library defines."""
+    if isinstance(model, ModelSpec):
+        return model
+    return ModelSpec(model, experiment_of(model, library_file=library_file), library_file)
 
 
 def parameter_values(model: str, *, library_file: LibraryPaths = None) -> dict[str, float]:

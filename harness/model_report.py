@@ -14,7 +14,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from harness import routes
+from harness.animation_gif import write_animations
 from harness.errors import HarnessError
+from harness.frontend import ModelSpec
 from harness.result import Result
 
 if TYPE_CHECKING:
@@ -79,11 +81,11 @@ class ModelReport:
         return not self.failures
 
 
-def build_into(rep: ModelReport) -> routes.Build | None:
-    """Build (or fetch) the FMU of ``rep.model`` into the report; what routes.prepare made, or None on failure."""
+def build_into(rep: ModelReport, model: ModelSpec) -> routes.Build | None:
+    """Build (or fetch) the FMU of ``model`` into the report; what routes.prepare made, or None on failure."""
     try:
         t = time.perf_counter()
-        info = routes.prepare(rep.model, FMU_ROUTE)
+        info = routes.prepare(model, FMU_ROUTE)
     except HarnessError as exc:
         rep.failures.append(f"build: {exc}")
         return None
@@ -95,8 +97,6 @@ def build_into(rep: ModelReport) -> routes.Build | None:
 
 def animate_into(rep: ModelReport, fmu: Path, result: Result, out_dir: Path) -> None:
     """The animation (page and GIF) of a platform or rig run into the report; a note where it cannot be drawn."""
-    from harness.animation_gif import write_animations
-
     try:
         rep.animation = write_animations(rep.model, fmu, result, out_dir / "animations")
     except HarnessError as exc:

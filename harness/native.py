@@ -17,10 +17,12 @@ import rumoca
 from harness.errors import SimulationError
 from harness.frontend import (
     LibraryPaths,
+    ModelSpec,
     experiment_of,
     load,
     load_modified,
     parameter_values,
+    resolve,
     structural_parameters,
     unknown_parameters,
 )
@@ -48,7 +50,7 @@ def _with_params(handle: rumoca.Model, model: str, params: Mapping[str, float],
 
 
 def simulate(
-    model: str,
+    model: str | ModelSpec,
     *,
     stop_time: float | None = None,
     start_time: float | None = None,
@@ -57,7 +59,7 @@ def simulate(
     params: dict[str, float] | None = None,
     library_file: LibraryPaths = None,
 ) -> Result:
-    """Simulate *model* with Rumoca's simulator and return its Result (route "native").
+    """Simulate *model* (a name or a :class:`~harness.frontend.ModelSpec`) with Rumoca's simulator (route "native").
 
     ``None`` arguments are taken from the model's experiment annotation (see
     :class:`~harness.mo_scan.Experiment` for the defaults); when the stop or
@@ -65,11 +67,9 @@ def simulate(
     interval is (stop - start)/500. The absolute tolerance equals the
     relative one. Raises UnknownModelError, CompileError or SimulationError.
     """
-    try:
-        t0, t1, dt, rtol = experiment_of(model, library_file=library_file).resolve(
-            start_time, stop_time, interval, tolerance)
-    except ValueError as exc:
-        raise SimulationError(model, ROUTE, str(exc)) from None
+    spec = resolve(model, library_file)
+    model, library_file = spec.name, spec.library_file
+    t0, t1, dt, rtol = spec.window(ROUTE, start_time, stop_time, interval, tolerance)
     handle = load(model, library_file=library_file)
     if params:
         handle = _with_params(handle, model, params, library_file)

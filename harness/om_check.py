@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from harness import library, openmodelica
+from harness import library, openmodelica, routes
 from harness.errors import HarnessError
 from harness.result import Result
 
@@ -153,8 +153,6 @@ def compare(om: Result, reference: Result, interval: float) -> tuple[Deviation |
 
 def check(model: str, time_limit: float = TIME_LIMIT) -> Outcome:
     """Simulate *model* in OpenModelica (its defaults, within *time_limit* s) and on the fmu route; compare."""
-    from harness.simulate import simulate_model
-
     cls = library.get_class(model)
     exp = cls.experiment
     if exp is None:
@@ -172,7 +170,7 @@ def check(model: str, time_limit: float = TIME_LIMIT) -> Outcome:
     outcome.simulation_seconds = om.stats.get("timeSimulation")
     outcome.end_time = float(om.time[-1])
     try:
-        reference = simulate_model(model)
+        reference = routes.simulate(model, "fmu")
     except HarnessError as error:
         outcome.error = f"fmu route: {error}"
         return outcome

@@ -13,10 +13,12 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from harness import frontend, library
+from harness import frontend, library, routes
 from harness.errors import HarnessError
 from harness.model_report import FMU_ROUTE, ModelReport, animate_into, animation_lines, build_into
+from harness.platform_plots import plot_trajectory, plot_wheel_speeds
 from harness.platforms import PlatformSetup, evaluate, setup_of
+from harness.simulate import EventLog
 
 __all__ = ["EXAMPLES_PACKAGE", "is_platform_example_model", "platform_details", "platform_table", "run_platform"]
 
@@ -32,20 +34,16 @@ def is_platform_example_model(model: str) -> bool:
 
 def run_platform(model: str, out_dir: Path, tolerance: float | None):
     """Build, simulate (the demo's FMU route), evaluate and plot one platform example; returns its ModelReport."""
-    from harness import routes
-    from harness.platform_plots import plot_trajectory, plot_wheel_speeds
-    from harness.simulate import EventLog
-
     rep = ModelReport(model, kind="platform")
-    exp = frontend.experiment_of(model)
-    rep.model_time = exp.stop_time - exp.start_time
-    info = build_into(rep)
+    spec = frontend.resolve(model)
+    rep.model_time = spec.experiment.stop_time - spec.experiment.start_time
+    info = build_into(rep, spec)
     if info is None:
         return rep
     events = EventLog()
     try:
         t = time.perf_counter()
-        result = routes.simulate(model, FMU_ROUTE, routes.Options(tolerance=tolerance), events=events)
+        result = routes.simulate(info, FMU_ROUTE, routes.Options(tolerance=tolerance), events=events)
         rep.sim_seconds[ROUTE] = time.perf_counter() - t
     except HarnessError as exc:
         rep.failures.append(f"{FMU_ROUTE}: {exc}")

@@ -21,14 +21,14 @@ tests against independent oracles do.
 from __future__ import annotations
 
 import datetime
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 
-from harness import library
+from harness import library, routes
 from harness.errors import HarnessError
 from harness.examples import REFERENCE_ROOT, is_example, read_listing, reference_dir, signals_of
 from harness.result import Result, compare
@@ -42,7 +42,6 @@ TIGHTER = 100.0
 # Significant digits of a reference CSV: far below the tube, and a third of the file size of 16.
 DIGITS = 10
 
-Simulator = Callable[..., Result]
 
 
 class ReferenceError(HarnessError):
@@ -226,9 +225,9 @@ def check(model: str, result: Result, *, root: Path | None = None, plot_dir: Pat
     return outcome
 
 
-def update(model: str, simulate: Simulator, *, root: Path | None = None, route: str = "fmu",
+def update(model: str, *, root: Path | None = None, route: str = "fmu",
            tolerance: float | None = None) -> tuple[Path, list[SignalChange]]:
-    """Make (or remake) the reference of ``model`` with ``simulate(model, tolerance=...)``.
+    """Make (or remake) the reference of ``model``, simulated on ``route`` as its experiment says but tighter.
 
     The tolerance defaults to the experiment's divided by 100. Keeps an existing
     comparisonSignals.txt; returns the CSV written and how every signal moved
@@ -236,7 +235,7 @@ def update(model: str, simulate: Simulator, *, root: Path | None = None, route: 
     """
     exp = library.get_class(model).experiment
     tight = tolerance if tolerance is not None else (exp.rtol if exp else 1e-6) / TIGHTER
-    result = simulate(model, tolerance=tight)
+    result = routes.simulate(model, route, routes.Options(tolerance=tight))
     folder = reference_dir(model, root)
     listing = folder / "comparisonSignals.txt"
     try:

@@ -41,12 +41,14 @@ import time
 import traceback
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
+from fmpy import read_model_description
 
-from harness import library, native, oracles, routes
+from harness import examples, frontend, library, oracles, routes
 from harness.errors import HarnessError
+from harness.fmu.cache import read_resource
+from harness.frontend import ModelSpec
 from harness.model_report import (
     FMU_ROUTE,
     VERIFICATION_PACKAGE,
@@ -58,10 +60,10 @@ from harness.model_report import (
     short_name,
 )
 from harness.platform_report import is_platform_example_model, platform_details, platform_table, run_platform
+from harness.plots import plot_signals
 from harness.result import Result, compare
-
-if TYPE_CHECKING:
-    from harness.simulate import EventLog
+from harness.simulate import EventLog
+from harness.svg import write
 
 __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
 
@@ -177,8 +179,9 @@ def _dense_contact_times(contacts: list[tuple[float, float]], t0: float, t1: flo
     return t[(t >= t0) & (t <= t1)]
 
 
-def _simulate_routes(rep: ModelReport, built: bool, out_dir: Path, tolerance: float | None,
-                     fmu_events: EventLog | None = None, *, native_refusal_is_note: bool = False) -> None:
+def _simulate_routes(rep: ModelReport, spec: ModelSpec, info: routes.Build | None, out_dir: Path,
+                     tolerance: float | None, fmu_events: EventLog | None = None, *,
+                     native_refusal_is_note: bool = False) -> None:
     """Run both routes into the report and write their CSVs.
 
     The FMU route runs only when the build succeeded (its failure is already
@@ -186,12 +189,13 @@ def _simulate_routes(rep: ModelReport, built: bool, out_dir: Path, tolerance: fl
     note ("native: not run — ...") instead of a failure.
     """
     model = rep.model
+    options = routes.Options(tolerance=tolerance)
     runs: dict[str, Callable[[], Result]] = {
-        "native": lambda: native.simulate(model, tolerance=tolerance),
-        "fmu": lambda: routes.simulate(model, FMU_ROUTE, routes.Options(tolerance=tolerance), events=fmu_events),
+        "native": lambda: routes.simulate(spec, "native", options),
+        "fmu": lambda: routes.simulate(info, FMU_ROUTE, options, events=fmu_events),
     }
     for route in ROUTES:
-        if route == "fmu" and not built:
+        if route == "fmu" and info is None:
             continue
         try:
             t = time.perf_counter()
@@ -223,8 +227,6 @@ def _units(info: routes.Build | None, signals: Sequence[str]) -> dict[str, str]:
     """Units of *signals* from the FMU's model description (empty when there is no FMU)."""
     if info is None:
         return {}
-    from fmpy import read_model_description
-
     wanted = set(signals)
     return {v.name: v.unit for v in read_model_description(str(info.fmu)).modelVariables
             if v.name in wanted and getattr(v, "unit", None)}
@@ -237,8 +239,6 @@ def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: routes.
     *reference* and *options* (``reference_label``, ``dense_time``) are passed on to
     :func:`harness.plots.plot_signals`; without a reference the routes are drawn against each other.
     """
-    from harness.plots import plot_signals
-
     if not rep.results or not signals:
         return
     try:
@@ -251,8 +251,6 @@ def _plot(rep: ModelReport, out_dir: Path, signals: Sequence[str], info: routes.
 
 def _draw(rep: ModelReport, out_dir: Path) -> None:
     """Write the model's diagram to ``<out_dir>/<model>.diagram.svg``; a drawing error goes into the report."""
-    from harness.svg import write
-
     try:
         rep.diagram = write(rep.model, out_dir, ("diagram",))[0]
     except HarnessError as exc:
@@ -261,12 +259,11 @@ def _draw(rep: ModelReport, out_dir: Path) -> None:
 
 def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> ModelReport:
     """Verification model: build, simulate, compare with the oracle, write CSV and PNG."""
-    from harness import simulate
-
     rep = ModelReport(model)
-    info = build_into(rep)
-    fmu_events = simulate.EventLog()
-    _simulate_routes(rep, info is not None, out_dir, tolerance, fmu_events)
+    spec = frontend.resolve(model)
+    info = build_into(rep, spec)
+    fmu_events = EventLog()
+    _simulate_routes(rep, spec, info, out_dir, tolerance, fmu_events)
 
     oracle_fn = oracles.ORACLES.get(model)
     if oracle_fn is None:
@@ -275,7 +272,7 @@ def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> Mod
         signals: tuple[str, ...] = tuple(next(iter(rep.results.values())).names[:6]) if rep.results else ()
         dense = None
     else:
-        exp = native.experiment_of(model)
+        exp = spec.experiment
         oracle = oracle_fn
         contacts = oracles.CONTACTS[model](exp.stop_time) if model in oracles.CONTACTS else []
         dense = _dense_contact_times(contacts, exp.start_time, exp.stop_time)
@@ -310,14 +307,11 @@ def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelRep
     or a signal of its listing (:mod:`harness.examples`) missing in the FMU
     result, is a failure.
     """
-    from harness import examples
-    from harness.fmu.cache import read_resource
-
     rep = ModelReport(model, kind="example")
-    exp = native.experiment_of(model)
-    rep.model_time = exp.stop_time - exp.start_time
-    info = build_into(rep)
-    _simulate_routes(rep, info is not None, out_dir, tolerance, native_refusal_is_note=True)
+    spec = frontend.resolve(model)
+    rep.model_time = spec.experiment.stop_time - spec.experiment.start_time
+    info = build_into(rep, spec)
+    _simulate_routes(rep, spec, info, out_dir, tolerance, native_refusal_is_note=True)
     states = (read_resource(info.fmu) or {}).get("states", []) if info is not None else []
     signals = examples.signals_of(model, states)
     fmu_result = rep.results.get("fmu")

@@ -13,15 +13,18 @@ The routes:
 ``openmodelica``
     omc's ``simulate`` where ``omc`` is on PATH (:mod:`harness.openmodelica`).
 
-All of them take the model through the one front end (:mod:`harness.frontend`:
-Rumoca load and diagnostics, experiment annotation) and fill ``None`` options
-from the model's experiment annotation.  :func:`prepare` builds what a route
-needs (cached), so that :func:`simulate` can be timed on its own; both raise
+A model is resolved once, by the one front end (:func:`harness.frontend.resolve`:
+the library that holds it, its experiment annotation), into a
+:class:`~harness.frontend.ModelSpec`; a route's ``prepare(spec, options)``
+builds what it needs (cached) into a :class:`Build`, and its
+``simulate(build, options)`` runs it, filling ``None`` options from the
+spec's experiment, so that a run can be timed without its build.  Both raise
 :class:`~harness.errors.HarnessError` subclasses naming the model.  Each
 route is one object of the :class:`Route` interface in :data:`REGISTRY`
 (name -> route); the CLI takes its route choices, their help and the default
-from it, and the CLI, the demo, the check, the bench and the tests call
-:func:`prepare` and :func:`simulate`, which dispatch through it.
+from it.  :func:`prepare` and :func:`simulate` resolve a name and dispatch;
+the CLI, the demo, the check, the regression run, the bench and the tests
+call them.
 """
 
 from __future__ import annotations
@@ -32,9 +35,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol
 
+from harness import frontend, native, openmodelica
+from harness.cosim import simulate_cs
 from harness.errors import SimulationError
+from harness.fmu import build_compiled, build_fmu
+from harness.frontend import ModelSpec
 from harness.result import Result
-from harness.simulate import EventLog
+from harness.simulate import EventLog, SolverOptions, simulate_fmu
 from harness.userlib import LibraryPaths
 
 
@@ -56,9 +63,10 @@ class Options:
 
 @dataclass
 class Build:
-    """What :func:`prepare` made for a route: the FMU (None for native and openmodelica) and its sizes."""
+    """What a route's ``prepare`` made for a model: the FMU (None for native and openmodelica) and its sizes."""
 
     route: str
+    model: ModelSpec
     fmu: Path | None
     cached: bool
     seconds: float
@@ -68,97 +76,86 @@ class Build:
 
 
 class Route(Protocol):
-    """One way to simulate a model: ``prepare`` builds what it needs (cached), ``simulate`` runs it."""
+    """One way to simulate a model: ``prepare`` builds what it needs (cached), ``simulate`` runs what it built."""
 
     name: str
     description: str
 
-    def prepare(self, model: str, options: Options) -> Build: ...
+    def prepare(self, model: ModelSpec, options: Options) -> Build: ...
 
-    def simulate(self, model: str, options: Options, events: EventLog | None) -> Result: ...
+    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result: ...
 
 
 def _modifiers(options: Options) -> dict[str, float] | None:
     return dict(options.modifiers) or None
 
 
+def _solver(build: Build, options: Options) -> SolverOptions:
+    t0, t1, dt, rtol = build.model.window(build.route, options.start_time, options.stop_time, options.interval,
+                                          options.tolerance)
+    return SolverOptions(t0, t1, dt, rtol, options.max_step)
+
+
 class _Native:
     name = "native"
     description = "Rumoca's own simulator"
 
-    def prepare(self, model: str, options: Options) -> Build:
-        from harness import frontend
-
+    def prepare(self, model: ModelSpec, options: Options) -> Build:
         t0 = time.perf_counter()
-        frontend.load(model, library_file=options.library_file)
-        return Build(self.name, None, False, time.perf_counter() - t0)
+        frontend.load(model.name, library_file=model.library_file)
+        return Build(self.name, model, None, False, time.perf_counter() - t0)
 
-    def simulate(self, model: str, options: Options, events: EventLog | None) -> Result:
-        from harness import native
-
+    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
         # Rumoca recompiles for a structural parameter: it is one more parameter here
         params = {**options.params, **options.modifiers}
-        return native.simulate(model, stop_time=options.stop_time, start_time=options.start_time,
-                               interval=options.interval, tolerance=options.tolerance, params=params or None,
-                               library_file=options.library_file)
+        return native.simulate(build.model, stop_time=options.stop_time, start_time=options.start_time,
+                               interval=options.interval, tolerance=options.tolerance, params=params or None)
 
 
 class _ModelExchange:
     name = "fmu"
     description = "compiled FMI 3.0 FMU, its Model Exchange interface in the harness's Python CVode loop"
 
-    def prepare(self, model: str, options: Options) -> Build:
-        from harness.fmu import build_fmu
-
-        info = build_fmu(model, library_file=options.library_file, modifiers=_modifiers(options))
-        return Build(self.name, info.fmu, info.cached, info.seconds, info.states, info.event_indicators,
+    def prepare(self, model: ModelSpec, options: Options) -> Build:
+        info = build_fmu(model.name, library_file=model.library_file, modifiers=_modifiers(options))
+        return Build(self.name, model, info.fmu, info.cached, info.seconds, info.states, info.event_indicators,
                      info.nonlinear_blocks)
 
-    def simulate(self, model: str, options: Options, events: EventLog | None) -> Result:
-        from harness.simulate import simulate_model
-
-        return simulate_model(model, stop_time=options.stop_time, start_time=options.start_time,
-                              interval=options.interval, tolerance=options.tolerance, max_step=options.max_step,
-                              params=dict(options.params) or None, library_file=options.library_file,
-                              events=events, outputs=options.outputs, modifiers=_modifiers(options))
+    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
+        assert build.fmu is not None
+        return simulate_fmu(build.fmu, _solver(build, options), start_values=dict(options.params) or None,
+                            model=build.model.name, events=events, outputs=options.outputs)
 
 
 class _CoSimulation:
     name = "cs"
     description = "compiled FMU (FMI 3.0 or 2.0 Co-Simulation), CVODE inside, C output loop"
 
-    def prepare(self, model: str, options: Options) -> Build:
-        from harness.fmu import build_compiled
-
-        compiled = build_compiled(model, library_file=options.library_file, modifiers=_modifiers(options))
+    def prepare(self, model: ModelSpec, options: Options) -> Build:
+        compiled = build_compiled(model.name, library_file=model.library_file, modifiers=_modifiers(options))
         counts = compiled.counts
-        return Build(self.name, compiled.fmu(options.fmi_version), compiled.cached, compiled.seconds,
+        return Build(self.name, model, compiled.fmu(options.fmi_version), compiled.cached, compiled.seconds,
                      int(counts.get("states", -1)), int(counts.get("event_indicators", -1)),
                      int(counts.get("nonlinear_blocks", -1)))
 
-    def simulate(self, model: str, options: Options, events: EventLog | None) -> Result:
-        from harness.cosim import simulate_model_cs
-
-        return simulate_model_cs(model, stop_time=options.stop_time, start_time=options.start_time,
-                                 interval=options.interval, tolerance=options.tolerance, max_step=options.max_step,
-                                 params=dict(options.params) or None, library_file=options.library_file,
-                                 events=events, outputs=options.outputs, version=options.fmi_version,
-                                 modifiers=_modifiers(options))
+    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
+        assert build.fmu is not None
+        return simulate_cs(build.fmu, _solver(build, options), start_values=dict(options.params) or None,
+                           model=build.model.name, events=events, outputs=options.outputs)
 
 
 class _OpenModelica:
     name = "openmodelica"
     description = "OpenModelica's simulate (omc on PATH)"
 
-    def prepare(self, model: str, options: Options) -> Build:
-        return Build(self.name, None, False, 0.0)  # omc translates and compiles in its own run
+    def prepare(self, model: ModelSpec, options: Options) -> Build:
+        if model.library_file is not None or options.modifiers:
+            raise SimulationError(model.name, self.name,
+                                  "the openmodelica route runs library models without modifiers only")
+        return Build(self.name, model, None, False, 0.0)  # omc translates and compiles in its own run
 
-    def simulate(self, model: str, options: Options, events: EventLog | None) -> Result:
-        from harness import openmodelica
-
-        if options.library_file is not None or options.modifiers:
-            raise SimulationError(model, self.name, "the openmodelica route runs library models without modifiers only")
-        return openmodelica.simulate(model, stop_time=options.stop_time, start_time=options.start_time,
+    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
+        return openmodelica.simulate(build.model.name, stop_time=options.stop_time, start_time=options.start_time,
                                      interval=options.interval, tolerance=options.tolerance,
                                      params=dict(options.params) or None)
 
@@ -177,16 +174,27 @@ def get(route: str) -> Route:
         raise ValueError(f"unknown route {route!r}: one of {', '.join(ROUTES)}") from None
 
 
-def prepare(model: str, route: str, options: Options | None = None) -> Build:
-    """Compile or build (cached) what ``route`` needs for ``model``."""
-    return get(route).prepare(model, options or Options())
+def prepare(model: str | ModelSpec, route: str, options: Options | None = None) -> Build:
+    """Compile or build (cached) what ``route`` needs for ``model`` (a name is resolved with the options' library)."""
+    options = options or Options()
+    return get(route).prepare(frontend.resolve(model, options.library_file), options)
 
 
-def simulate(model: str, route: str = DEFAULT_ROUTE, options: Options | None = None, *,
+def simulate(model: str | ModelSpec | Build, route: str = DEFAULT_ROUTE, options: Options | None = None, *,
              events: EventLog | None = None) -> Result:
-    """Simulate ``model`` on ``route``; ``events`` collects the located state events (fmu and cs routes)."""
-    return get(route).simulate(model, options or Options(), events)
+    """Simulate ``model`` on ``route`` (a :class:`Build` of that route runs as it is, without a new prepare).
+
+    ``events`` collects the located state events (fmu and cs routes).
+    """
+    options = options or Options()
+    if isinstance(model, Build):
+        if model.route != route:
+            raise ValueError(f"a build of route {model.route!r} cannot run on route {route!r}")
+        build = model
+    else:
+        build = prepare(model, route, options)
+    return get(route).simulate(build, options, events)
 
 
-__all__ = ["Build", "DEFAULT_ROUTE", "DESCRIPTIONS", "Options", "REGISTRY", "ROUTES", "Route", "get", "prepare",
-           "simulate"]
+__all__ = ["Build", "DEFAULT_ROUTE", "DESCRIPTIONS", "ModelSpec", "Options", "REGISTRY", "ROUTES", "Route", "get",
+           "prepare", "simulate"]

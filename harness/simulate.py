@@ -28,8 +28,8 @@ from fmpy.validation import validate_fmu
 
 from harness.errors import SimulationError, ValidationError
 from harness.fmu.cache import read_resource
+from harness.mo_scan import Experiment
 from harness.result import Result
-from harness.userlib import LibraryPaths
 
 
 @dataclass(frozen=True)
@@ -116,6 +116,19 @@ def validate(fmu: Path) -> list[str]:
     """Problems fmpy finds in the FMU's model description (empty when valid)."""
     problems = list(validate_fmu(str(fmu)))
     return problems
+
+
+def experiment_of(fmu: Path) -> Experiment:
+    """An FMU file's default experiment, as a model's experiment annotation (the Modelica defaults where absent)."""
+    exp = read_model_description(str(fmu)).defaultExperiment
+
+    def value(name: str) -> float | None:
+        text = getattr(exp, name, None) if exp is not None else None
+        return float(text) if text not in (None, "") else None
+
+    start = value("startTime") or 0.0
+    stop = value("stopTime")
+    return Experiment(start, stop if stop is not None else start + 1.0, value("stepSize"), value("tolerance"))
 
 
 def check_valid(fmu: Path) -> None:
@@ -566,35 +579,3 @@ def _run(instance, md, options, start_values, outputs, vrs, model, events, CVode
         stats=dict(counters.values),
         warnings=log.warnings + notes,
     )
-
-
-def simulate_model(
-    model: str,
-    *,
-    stop_time: float | None = None,
-    start_time: float | None = None,
-    interval: float | None = None,
-    tolerance: float | None = None,
-    max_step: float | None = None,
-    params: Mapping[str, float] | None = None,
-    library_file: LibraryPaths = None,
-    events: EventLog | None = None,
-    outputs: list[str] | None = None,
-    modifiers: Mapping[str, float] | None = None,
-) -> Result:
-    """Build (or reuse) the FMU of ``model`` and simulate it; defaults from its experiment annotation.
-
-    ``params`` are set in the FMU; ``modifiers`` are structural parameters
-    (array sizes) that the FMU is built with (see :func:`harness.fmu.build_fmu`).
-    """
-    from harness import frontend
-    from harness.fmu import build_fmu
-
-    try:
-        t0, t1, dt, rtol = frontend.experiment_of(model, library_file=library_file).resolve(
-            start_time, stop_time, interval, tolerance)
-    except ValueError as exc:
-        raise SimulationError(model, "fmu", str(exc)) from None
-    info = build_fmu(model, library_file=library_file, modifiers=modifiers)
-    options = SolverOptions(t0, t1, dt, rtol, max_step)
-    return simulate_fmu(info.fmu, options, start_values=params, model=model, events=events, outputs=outputs)

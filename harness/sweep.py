@@ -592,8 +592,7 @@ def sweep(
     axes = [parse_values(name, text) for name, text in params.items()]
     cases = plan(axes, samples, method, seed)
     try:
-        t0, t1, dt, rtol = frontend.experiment_of(model, library_file=library_file).resolve(
-            None, stop_time, None, None)
+        t0, t1, dt, rtol = frontend.resolve(model, library_file).experiment.resolve(None, stop_time, None, None)
     except ValueError as error:
         raise SweepError(f"model {model}: {error}") from None
     base, error = _build(model, library_file, {})

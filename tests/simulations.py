@@ -14,6 +14,7 @@ from collections.abc import Mapping
 
 from harness import routes
 from harness.result import Result
+from harness.simulate import EventLog
 
 ROUTE = "cs"
 
@@ -32,3 +33,9 @@ def run(model: str, params: Mapping[str, float] | None = None, modifiers: Mappin
         stop_time: float | None = None) -> Result:
     """The result of ``model`` as its experiment says (with the given changes), simulated once per session."""
     return _run(model, _frozen(params), _frozen(modifiers), stop_time)
+
+
+def simulate(model: str, route: str = "fmu", *, events: EventLog | None = None, **options: object) -> Result:
+    """One run of ``model`` on ``route``, not shared: ``routes.Options(**options)``, ``None`` for the experiment's."""
+    given = {name: value for name, value in options.items() if value is not None}
+    return routes.simulate(model, route, routes.Options(**given), events=events)  # type: ignore[arg-type]

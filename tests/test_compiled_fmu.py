@@ -16,10 +16,11 @@ from types import SimpleNamespace
 import fmpy
 import numpy as np
 import pytest
+import simulations
 from test_exporter_constructs import CASES, PACKAGE  # the construct models and their closed forms
 
 from harness import library, oracles
-from harness.cosim import simulate_cs, simulate_model_cs
+from harness.cosim import simulate_cs
 from harness.errors import SimulationError
 from harness.fmu import build_compiled
 from harness.fmu.compiled import VERSIONS
@@ -201,7 +202,7 @@ def test_assertion_stops_the_cs_fmu_with_its_message(compiled) -> None:
 
 def test_a_computed_parameter_cannot_be_set_on_the_cs_route() -> None:
     with pytest.raises(SimulationError, match=r"\['inertia.J'\] cannot be set: computed from other parameters"):
-        simulate_model_cs("OmniWheels.Verification.InertiaConstantTorque", params={"inertia.J": 5.0})
+        simulations.simulate("OmniWheels.Verification.InertiaConstantTorque", "cs", params={"inertia.J": 5.0})
 
 
 BOUND = """package Bound
@@ -271,13 +272,10 @@ def test_the_nominal_attribute_scales_the_absolute_tolerance(route: str, write_m
     """With an absolute tolerance of rtol x 1 a state of 1e-6 is hardly controlled; with its nominal
     1e-6 it follows exp(-t) to about the relative tolerance. Both FMU routes honour it, and the
     compiled FMUs declare it in their model description."""
-    from harness.simulate import simulate_model
-
     path = write_mo("Small", SMALL)
     errors = {}
     for model in ("Small.Decay", "Small.DecayWithoutNominal"):
-        run = simulate_model_cs if route == "cs" else simulate_model
-        r = run(model, library_file=path)
+        r = simulations.simulate(model, route, library_file=path)
         errors[model] = np.max(np.abs(r["x"] - 1e-6 * np.exp(-r.time))) / 1e-6
     assert errors["Small.Decay"] < 1e-3
     assert errors["Small.DecayWithoutNominal"] > 10 * errors["Small.Decay"]

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import library
-from harness.cosim import simulate_model_cs
 from harness.result import compare
-from harness.simulate import EventLog, simulate_model
+from harness.simulate import EventLog
 
 # The roller models are compared over their first roller hand-overs only: at the comparison's
 # tolerance the ME route (fmpy's loop, Python in every right-hand side) takes about 25 s per 0.1 s
@@ -99,8 +99,8 @@ def test_examples_are_found() -> None:
 
 def _assert_routes_agree(model: str, stop_time: float | None = None) -> None:
     me_events, cs_events = EventLog(), EventLog()
-    me = simulate_model(model, tolerance=TOLERANCE, events=me_events, stop_time=stop_time)
-    cs = simulate_model_cs(model, tolerance=TOLERANCE, events=cs_events, stop_time=stop_time)
+    me = simulations.simulate(model, tolerance=TOLERANCE, events=me_events, stop_time=stop_time)
+    cs = simulations.simulate(model, "cs", tolerance=TOLERANCE, events=cs_events, stop_time=stop_time)
     # Calculated parameters are declared as such in the compiled FMUs (CasADi's FMU calls them outputs):
     # every signal of the cs route must be on the ME route.
     assert set(cs.names) <= set(me.names), sorted(set(cs.names) - set(me.names))[:10]
@@ -126,7 +126,7 @@ def test_cs_route_matches_the_me_route_over_the_first_roller_hand_overs(model: s
 
 
 def test_cs_route_reports_the_solver_counters() -> None:
-    r = simulate_model_cs("OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig", stop_time=0.6)
+    r = simulations.simulate("OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig", "cs", stop_time=0.6)
     for key in ("steps", "rhsEvaluations", "jacobianEvaluations", "rootEvaluations", "events", "newtonFailures",
                 "errorTestFailures", "restarts", "odeSeconds", "jacobianSeconds", "integration_seconds"):
         assert key in r.stats

@@ -18,13 +18,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import native
-from harness.cosim import simulate_model_cs
 from harness.errors import SimulationError, UnsupportedConstructError
 from harness.fmu import build_compiled
 from harness.result import Result
-from harness.simulate import EventLog, simulate_model
+from harness.simulate import EventLog
 
 PACKAGE = """package Discrete "Discrete-time constructs, each with a closed-form solution (tests/test_discrete.py)"
   type Mode = enumeration(idle "waiting", run "running", stop "stopped");
@@ -303,8 +303,8 @@ def run(route: str, model: str, library: Path, events: EventLog | None = None) -
     if route == "native":
         return native.simulate(name, library_file=library)
     if route == "cs":
-        return simulate_model_cs(name, library_file=library, events=events)
-    return simulate_model(name, library_file=library, events=events)
+        return simulations.simulate(name, "cs", library_file=library, events=events)
+    return simulations.simulate(name, library_file=library, events=events)
 
 
 @pytest.mark.parametrize("route", ROUTES)

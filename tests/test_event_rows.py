@@ -14,9 +14,10 @@ import math
 
 import numpy as np
 import pytest
+import simulations
 from roller_oracle import IRW_RIG, RAMP, Case, Reference, handover_times
 
-from harness.simulate import EventLog, simulate_model
+from harness.simulate import EventLog
 
 G = 9.81
 
@@ -30,7 +31,7 @@ def test_bouncing_ball_touchdown_and_lift_off_rows() -> None:
     """F = if h < 0 then -c*h - d*v else 0: with damping it jumps at touch-down and at lift-off."""
     c, d, h0 = 1e5, 100.0, 1.0
     events = EventLog()
-    r = simulate_model("OmniWheels.Verification.BouncingBall", params={"d": d, "c": c, "h0": h0},
+    r = simulations.simulate("OmniWheels.Verification.BouncingBall", params={"d": d, "c": c, "h0": h0},
                        tolerance=1e-9, events=events)
     law = lambda h, v, touching: np.where(touching, -c * h - d * v, 0.0)  # noqa: E731 - the model's equation
     assert len(events.times) >= 4
@@ -71,7 +72,7 @@ end UserBall;
 def test_reinit_shows_in_the_right_limit_on_a_users_model(write_mo) -> None:
     """A model outside the library: at the bounce the left row has the falling ball, the right one the reinit."""
     events = EventLog()
-    r = simulate_model("UserBall.Ball", library_file=write_mo("UserBall", BALL), events=events)
+    r = simulations.simulate("UserBall.Ball", library_file=write_mo("UserBall", BALL), events=events)
     t_bounce = math.sqrt(2 / G)
     assert events.times[0] == pytest.approx(t_bounce, abs=1e-6)
     left, right = rows_at(r, events.times[0])
@@ -89,7 +90,7 @@ HANDOVER_END = 0.75
 @pytest.fixture(scope="module")
 def handover_run():
     events = EventLog()
-    r = simulate_model(IRW_RIG, params=HANDOVER_CASE.params(), stop_time=HANDOVER_END, interval=5e-4,
+    r = simulations.simulate(IRW_RIG, params=HANDOVER_CASE.params(), stop_time=HANDOVER_END, interval=5e-4,
                        tolerance=1e-8, events=events)
     return r, events
 

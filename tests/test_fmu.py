@@ -12,11 +12,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import library, oracles
 from harness.errors import CompileError, SimulationError, UnknownModelError, UnsupportedConstructError
 from harness.fmu import build_fmu
-from harness.simulate import EventLog, SolverOptions, simulate_fmu, simulate_model, validate
+from harness.simulate import EventLog, SolverOptions, simulate_fmu, validate
 
 VERIFICATION = [c.name for c in library.simulatable_models() if c.name.startswith("OmniWheels.Verification.")]
 TIGHT = 1e-10
@@ -49,7 +50,7 @@ def test_nonlinear_block_is_solved_by_newton() -> None:
     """The verification model's implicit damper law is a nonlinear block, solved inside the FMU."""
     info = build_fmu("OmniWheels.Verification.NonlinearAlgebraicLoop")
     assert info.nonlinear_blocks == 1
-    r = simulate_model("OmniWheels.Verification.NonlinearAlgebraicLoop", tolerance=TIGHT)
+    r = simulations.simulate("OmniWheels.Verification.NonlinearAlgebraicLoop", tolerance=TIGHT)
     # the implicit relation v = F/d + v_ref*sinh(F/F_ref) holds at every output point
     np.testing.assert_allclose(r["v"], r["F"] / 2.0 + 0.1 * np.sinh(r["F"]), atol=1e-9)
 
@@ -165,7 +166,7 @@ def test_unknown_start_value_is_an_error(fmus: dict[str, Path]) -> None:
 
 
 def test_simulate_model_uses_experiment_annotation() -> None:
-    r = simulate_model("OmniWheels.Verification.InertiaConstantTorque")
+    r = simulations.simulate("OmniWheels.Verification.InertiaConstantTorque")
     assert r.time[0] == 0.0 and r.time[-1] == pytest.approx(2.0)
     assert len(r.time) == 2001  # Interval=0.001 over 2 s, no events
 

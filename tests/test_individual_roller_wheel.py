@@ -17,6 +17,7 @@ import shutil
 
 import numpy as np
 import pytest
+import simulations
 from roller_oracle import (
     CX,
     CY,
@@ -40,9 +41,8 @@ from roller_oracle import (
 )
 
 from harness import native
-from harness.cosim import simulate_model_cs
 from harness.errors import SimulationError
-from harness.simulate import EventLog, simulate_model
+from harness.simulate import EventLog
 from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, Table, line_through, quadratic_through
 
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs
@@ -130,7 +130,7 @@ def rig(case: Case, stop_time: float = 2.0, events: EventLog | None = None):
     if key not in _cache:
         log = EventLog()
         lib = None if case.n == 8 else variants_library()
-        r = simulate_model_cs(rig_model(case.n), params=case.params(), stop_time=stop_time, interval=INTERVAL,
+        r = simulations.simulate(rig_model(case.n), "cs", params=case.params(), stop_time=stop_time, interval=INTERVAL,
                               tolerance=1e-8, events=log, library_file=lib)
         _cache[key] = (r, log)
     r, log = _cache[key]
@@ -264,7 +264,7 @@ _srw: dict[Case, object] = {}
 
 def srw(case: Case):
     if case not in _srw:
-        _srw[case] = simulate_model_cs(SRW_RIG, params=case.srw_params(), stop_time=2.0, interval=INTERVAL,
+        _srw[case] = simulations.simulate(SRW_RIG, "cs", params=case.srw_params(), stop_time=2.0, interval=INTERVAL,
                                        tolerance=1e-8)
     return _srw[case]
 
@@ -406,7 +406,7 @@ def test_bad_input_stops_native_route(case: str) -> None:
 def test_bad_input_stops_fmu_route(case: str) -> None:
     _, value, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        simulate_model(IRW_RIG, stop_time=0.01, params={BAD_FMU[case]: value})
+        simulations.simulate(IRW_RIG, stop_time=0.01, params={BAD_FMU[case]: value})
     assert "assertion failed at t = 0" in str(info.value)
     assert message in str(info.value)
 
@@ -420,7 +420,7 @@ def test_bad_input_in_source_stops(case: str, route: str) -> None:
         if route == "native":
             native.simulate(model, stop_time=0.01, library_file=variants_library())
         else:
-            simulate_model(model, stop_time=0.01, library_file=variants_library())
+            simulations.simulate(model, stop_time=0.01, library_file=variants_library())
     assert BAD[SOURCE_BAD_KEYS[case]][2] in str(info.value)
 
 
@@ -481,7 +481,8 @@ def test_roller_curves_use_x_tables_axially_and_y_tables_rolling(case: str) -> N
     route, model, variant, prefix, params, (x_nom, x_2nom, y_nom, y_2nom) = TABLE_ROUTES[case]
     lib = variants_library() if variant else None
     if route == "fmu":
-        r = simulate_model(model, stop_time=0.6, interval=INTERVAL, tolerance=1e-8, params=params, library_file=lib)
+        r = simulations.simulate(model, stop_time=0.6, interval=INTERVAL, tolerance=1e-8, params=params,
+                                 library_file=lib)
     else:
         r = native.simulate(model, stop_time=0.3, interval=1e-3, tolerance=1e-8, params=params, library_file=lib)
     loads_seen = []

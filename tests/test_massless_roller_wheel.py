@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import simulations
 from roller_oracle import (
     CX,
     CZ,
@@ -28,9 +29,8 @@ from roller_oracle import (
     revolution_mean,
 )
 
-from harness.cosim import simulate_model_cs
 from harness.errors import SimulationError
-from harness.simulate import EventLog, simulate_model
+from harness.simulate import EventLog
 
 MASSLESS_RIG = "OmniWheels.Wheels.Examples.MasslessRollerWheelOnRig"
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs
@@ -43,7 +43,8 @@ def rig(model: str, case: Case, stop_time: float = 2.0):
     if key not in _cache:
         log = EventLog()
         params = case.params() if model != SRW_RIG else case.srw_params()
-        r = simulate_model(model, params=params, stop_time=stop_time, interval=INTERVAL, tolerance=1e-8, events=log)
+        r = simulations.simulate(model, params=params, stop_time=stop_time, interval=INTERVAL, tolerance=1e-8,
+                                 events=log)
         _cache[key] = (r, np.asarray(log.times))
     return _cache[key]
 
@@ -56,7 +57,7 @@ def around_events(model: str, case: Case, name: str, stop_time: float = 1.2,
     output points is negligible against a jump.
     """
     log = EventLog()
-    r = simulate_model_cs(model, params=case.params(), stop_time=stop_time, interval=interval, tolerance=1e-8,
+    r = simulations.simulate(model, "cs", params=case.params(), stop_time=stop_time, interval=interval, tolerance=1e-8,
                           events=log, outputs=[name])
     t, y = np.asarray(r.time), np.asarray(r[name])
     events = np.asarray(log.times)
@@ -172,7 +173,7 @@ def test_coasting_wheel_loses_energy_only_by_friction() -> None:
     names = [prefix + "kineticEnergy", prefix + "wheel.omega", prefix + "wheel.axial.deflection.e"] + [
         prefix + "wheel." + pattern.format(i=i) for i in range(1, n + 1) for pattern in per_roller]
     events = EventLog()
-    r = simulate_model("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-9, stop_time=0.5,
+    r = simulations.simulate("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-9, stop_time=0.5,
                        interval=2e-5, outputs=names, events=events)
 
     def g(name: str) -> np.ndarray:
@@ -209,6 +210,6 @@ BAD = {
 def test_bad_input_stops_with_the_parameter_named(case: str) -> None:
     name, value, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        simulate_model(MASSLESS_RIG, stop_time=0.01, params={name: value})
+        simulations.simulate(MASSLESS_RIG, stop_time=0.01, params={name: value})
     assert "assertion failed at t = 0" in str(info.value)
     assert message in str(info.value)

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import library, om_check, openmodelica
 from harness.errors import HarnessError, UnknownModelError
@@ -124,10 +125,9 @@ def test_table_of_the_check_with_a_stand_in_for_omc(monkeypatch: pytest.MonkeyPa
                                                     capsys: pytest.CaptureFixture[str]) -> None:
     """check/main end to end without omc: OpenModelica's result stood in by the fmu route's, once as it is,
     once with its right-limit rows replaced by the left ones (a bouncing ball whose force does not jump)."""
-    from harness.simulate import simulate_model
 
     model = "OmniWheels.Verification.BouncingBall"
-    exact = simulate_model(model, params={"d": 100.0})
+    exact = simulations.simulate(model, params={"d": 100.0})
     stale = Result(exact.time.copy(), {k: v.copy() for k, v in exact.signals.items()})
     lefts = om_check.event_instants(stale)
     for values in stale.signals.values():
@@ -135,7 +135,7 @@ def test_table_of_the_check_with_a_stand_in_for_omc(monkeypatch: pytest.MonkeyPa
     answers = iter([exact, stale])
     monkeypatch.setattr(openmodelica, "available", lambda: True)
     monkeypatch.setattr(openmodelica, "simulate", lambda name, timeout: next(answers))
-    monkeypatch.setattr("harness.simulate.simulate_model", lambda name: exact)
+    monkeypatch.setattr(om_check.routes, "simulate", lambda name, route: exact)
     assert om_check.main([model, model]) == 1
     table = capsys.readouterr().out.splitlines()
     assert table[1].endswith("ok") and table[2].endswith("FAILED") and "(event)" in table[2]

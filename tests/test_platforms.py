@@ -23,7 +23,6 @@ from harness import library, routes
 from harness.errors import CompileError, SimulationError
 from harness.kinematics import KiwiGeometry, LayoutGeometry, MecanumGeometry, finite_roller_factor, turn_while_translate
 from harness.platforms import PLATFORM, evaluate, parameters_of, setup_of, wheel_signals
-from harness.simulate import simulate_model
 
 EX = "OmniWheels.Examples."
 G = 9.81
@@ -392,7 +391,7 @@ def test_wheel_jacobian_of_the_papers_layouts_is_eq8_and_eq9(layout, special) ->
 def test_layout_blocks_equal_eqs_8_and_9_to_rounding(variants: Path) -> None:
     """LayoutInverse/LayoutForward given the forklift's and the kiwi's tables against MecanumInverse/Forward
     and KiwiInverse (eqs. 8 and 9 written out) on the same body velocity."""
-    r = simulate_model(EX + "LayoutKinematicsCheck", library_file=variants)
+    r = simulations.simulate(EX + "LayoutKinematicsCheck", library_file=variants)
     for i in range(1, 5):
         np.testing.assert_allclose(r[f"layoutMecanum.w[{i}]"], r[f"mecanum.w[{i}]"], rtol=1e-12, atol=1e-12)
     for i in range(1, 4):
@@ -431,7 +430,7 @@ def test_x_drive_residual_rises_when_one_wheel_loses_its_grip() -> None:
 
 def test_layout_of_rank_below_three_is_refused(variants: Path) -> None:
     with pytest.raises(SimulationError) as info:
-        simulate_model(EX + "XDriveRankTwo", library_file=variants)
+        simulations.simulate(EX + "XDriveRankTwo", library_file=variants)
     assert "the layout's wheel Jacobian has rank < 3" in str(info.value)
 
 
@@ -519,13 +518,14 @@ BAD = {
 def test_bad_parameter_stops_the_simulation_with_its_name_and_range(case: str) -> None:
     model, params, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        simulate_model(EX + model, params=params, stop_time=0.01)
+        simulations.simulate(EX + model, params=params, stop_time=0.01)
     assert "assertion failed at t = 0" in str(info.value)
     assert message in str(info.value)
 
 
 def test_load_outside_the_support_polygon_warns_and_goes_on() -> None:
-    r = simulate_model(EX + "KiwiStraight", params={"platform.mLoad": 20.0, "platform.rLoad[1]": -0.6}, stop_time=0.05)
+    r = simulations.simulate(EX + "KiwiStraight", params={"platform.mLoad": 20.0, "platform.rLoad[1]": -0.6},
+                             stop_time=0.05)
     assert r.time[-1] == pytest.approx(0.05)
     assert len(r.warnings) == 1
     assert "outside the support polygon of the wheels: the platform may tip" in r.warnings[0]
@@ -582,12 +582,12 @@ def variants(tmp_path_factory) -> Path:
 
 def test_mecanum_mount_table_that_breaks_eq8_stops_the_simulation(variants: Path) -> None:
     with pytest.raises(SimulationError) as info:
-        simulate_model(EX + "MecanumBadTable", library_file=variants)
+        simulations.simulate(EX + "MecanumBadTable", library_file=variants)
     assert "wheelPositions[2, :] = {0.6, 0.4} m" in str(info.value)
     assert "do not match the Mecanum layout of eq. (8): wheel 2 must be at {0.5, 0.4} m" in str(info.value)
 
 
 def test_kiwi_wheel_count_other_than_three_is_refused(variants: Path) -> None:
     with pytest.raises(CompileError) as info:
-        simulate_model(EX + "KiwiFourWheels", library_file=variants)
+        simulations.simulate(EX + "KiwiFourWheels", library_file=variants)
     assert "nWheels" in str(info.value)

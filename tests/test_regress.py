@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import cli, regress
+from harness import cli, library, regress, routes
 from harness.errors import HarnessError
 from harness.result import Result
 
@@ -88,11 +88,14 @@ def test_malformed_reference_is_a_clear_error(copied_reference: Path, damage: st
     assert isinstance(info.value, HarnessError)
 
 
-def test_update_says_what_moved(copied_reference: Path) -> None:
-    def simulate_faster(model: str, tolerance: float):
+def test_update_says_what_moved(copied_reference: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    def simulate_faster(model: str, route: str, options: routes.Options) -> Result:
+        experiment = library.get_class(model).experiment
+        assert experiment is not None and options.tolerance == experiment.rtol / regress.TIGHTER
         return simulations.run(model, {"speed": 1.05})
 
-    csv, changes = regress.update(RIG, simulate_faster, root=copied_reference)
+    monkeypatch.setattr(routes, "simulate", simulate_faster)
+    csv, changes = regress.update(RIG, root=copied_reference)
     assert csv.is_file()
     worst = max(changes, key=lambda c: c.relative)
     assert worst.relative > regress.TUBE_TOL  # the 5% faster carrier moved a signal out of the old tube

@@ -20,10 +20,10 @@ import shutil
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import native
 from harness.errors import SimulationError
-from harness.simulate import simulate_model
 from harness.tmeasy import (
     CX,
     DX,
@@ -279,7 +279,7 @@ def step_native():
 
 @pytest.fixture(scope="session")
 def step_fmu():
-    return simulate_model(STEP, tolerance=1e-9, max_step=1e-3)
+    return simulations.simulate(STEP, tolerance=1e-9, max_step=1e-3)
 
 
 @pytest.mark.parametrize("route", ["native", "fmu"], ids=["native", "fmu"])
@@ -336,7 +336,7 @@ def liftoff_native():
 
 @pytest.fixture(scope="session")
 def liftoff_fmu():
-    return simulate_model(LIFT, tolerance=1e-8, max_step=1e-3)
+    return simulations.simulate(LIFT, tolerance=1e-8, max_step=1e-3)
 
 
 @pytest.mark.parametrize("route", ["native", "fmu"], ids=["native", "fmu"])
@@ -388,7 +388,7 @@ def test_full_sliding_force_magnitude(case: str) -> None:
 
 def test_fmu_route_steady_state() -> None:
     Fz, sx, sy = 4000.0, 0.08, -0.1
-    r = simulate_model(RIG, stop_time=1.5, tolerance=1e-8, max_step=1e-2,
+    r = simulations.simulate(RIG, stop_time=1.5, tolerance=1e-8, max_step=1e-2,
                        params={"sx0": sx, "sxRate": 0.0, "sy0": sy, "syRate": 0.0, "Fz0": Fz})
     ex, ey = combined_force(sx, sy, Fz)
     assert final(r, "tire.fx") == pytest.approx(ex, rel=5e-3)
@@ -440,7 +440,7 @@ def test_bad_input_stops_with_message(case: str) -> None:
 def test_bad_input_stops_fmu_route(case: str) -> None:
     name, value, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        simulate_model(RIG, stop_time=0.1, params={f"tire.data.{name}": value})
+        simulations.simulate(RIG, stop_time=0.1, params={f"tire.data.{name}": value})
     assert "assertion failed at t = 0" in str(info.value)
     assert message in str(info.value)
 

@@ -14,13 +14,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import frontend, library, native, userlib
-from harness.cosim import simulate_model_cs
 from harness.errors import CompileError, SimulationError
 from harness.mo_scan import scan_source
 from harness.result import Result
-from harness.simulate import simulate_model
 
 REPO = Path(__file__).resolve().parents[1]
 PACKAGE = r"""package Defects "Models for the defects of issue 11, each with a closed form"
@@ -105,8 +104,8 @@ def run(route: str, model: str, lib: Path) -> Result:
     if route == "native":
         return native.simulate(name, library_file=lib)
     if route == "cs":
-        return simulate_model_cs(name, library_file=lib)
-    return simulate_model(name, library_file=lib)
+        return simulations.simulate(name, "cs", library_file=lib)
+    return simulations.simulate(name, library_file=lib)
 
 
 @pytest.mark.parametrize("route", ["fmu", "cs"])  # Rumoca's simulator has no matrix power

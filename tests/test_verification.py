@@ -13,10 +13,10 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
+import simulations
 
 from harness import native, openmodelica, oracles
 from harness.result import Result
-from harness.simulate import simulate_model
 
 TIGHT = 1e-10
 # The bouncing ball's third contact starts after two flights whose timing errors
@@ -39,7 +39,7 @@ RouteFn = Callable[[str, dict[str, float]], Result]
 
 
 def _fmu(model: str, params: dict[str, float]) -> Result:
-    return simulate_model(model, tolerance=TOLERANCE.get(model, TIGHT), params=params)
+    return simulations.simulate(model, tolerance=TOLERANCE.get(model, TIGHT), params=params)
 
 
 def _native(model: str, params: dict[str, float]) -> Result:

@@ -12,9 +12,10 @@ import math
 
 import numpy as np
 import pytest
+import simulations
 from roller_oracle import energy_account
 
-from harness.simulate import EventLog, simulate_model
+from harness.simulate import EventLog
 from harness.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
 
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
@@ -46,7 +47,7 @@ RIG_CASES = {
 @pytest.fixture(scope="module", params=sorted(RIG_CASES))
 def srw_case(request):
     params = RIG_CASES[request.param]
-    return params, simulate_model(SRW_RIG, params=params, tolerance=1e-8)
+    return params, simulations.simulate(SRW_RIG, params=params, tolerance=1e-8)
 
 
 def test_srw_force_is_perpendicular_to_the_free_rolling_direction(srw_case) -> None:
@@ -77,15 +78,15 @@ def test_srw_follows_the_tire_curve_with_the_slip_of_eq6(srw_case) -> None:
 
 
 def test_srw_no_force_when_moving_along_the_free_rolling_direction() -> None:
-    r = simulate_model(SRW_RIG, params={"travelAngle": MECANUM + math.pi / 2, "spin": 0.0}, tolerance=1e-8)
+    r = simulations.simulate(SRW_RIG, params={"travelAngle": MECANUM + math.pi / 2, "spin": 0.0}, tolerance=1e-8)
     assert np.max(np.abs(r["wheel.fFw"])) < 1e-6
     assert np.max(np.abs(r["wheel.tire.fx"])) < 1e-6 and np.max(np.abs(r["wheel.tire.fy"])) < 1e-6
 
 
 def test_mirrored_wheel_gives_the_mirrored_force() -> None:
     case = {"speed": 1.0, "spin": 8.0, "travelAngle": 0.35}
-    right = simulate_model(SRW_RIG, params=case | {"rollerAngle": MECANUM}, tolerance=1e-8)
-    left = simulate_model(SRW_RIG, params=case | {"rollerAngle": -MECANUM, "travelAngle": -0.35}, tolerance=1e-8)
+    right = simulations.simulate(SRW_RIG, params=case | {"rollerAngle": MECANUM}, tolerance=1e-8)
+    left = simulations.simulate(SRW_RIG, params=case | {"rollerAngle": -MECANUM, "travelAngle": -0.35}, tolerance=1e-8)
     scale = np.max(np.abs(right["wheel.tire.fx"]))
     np.testing.assert_allclose(left["wheel.tire.fx"], right["wheel.tire.fx"], atol=1e-8 * scale)
     np.testing.assert_allclose(left["wheel.tire.fy"], -right["wheel.tire.fy"], atol=1e-8 * scale)
@@ -95,7 +96,7 @@ def test_mirrored_wheel_gives_the_mirrored_force() -> None:
 @pytest.mark.parametrize("case", [{"speed": 1.0, "spin": 9.0}, {"speed": 1.0, "spin": 10.5, "travelAngle": 0.1}],
                          ids=["longitudinal", "combined"])
 def test_regular_wheel_force_is_the_combined_tmeasy_force(case: dict[str, float]) -> None:
-    r = simulate_model(REGULAR_RIG, params=case, tolerance=1e-8)
+    r = simulations.simulate(REGULAR_RIG, params=case, tolerance=1e-8)
     load, rD = contact_state()
     theta = case.get("travelAngle", 0.0)
     v_roll = rD * case["spin"] + V_NUM
@@ -109,7 +110,7 @@ def test_regular_wheel_force_is_the_combined_tmeasy_force(case: dict[str, float]
 
 
 def test_drive_torque_balances_the_tire_force_in_steady_state() -> None:
-    r = simulate_model(SRW_RIG, params={"speed": 1.0, "spin": 9.0}, tolerance=1e-8)
+    r = simulations.simulate(SRW_RIG, params={"speed": 1.0, "spin": 9.0}, tolerance=1e-8)
     _, rD = contact_state()
     # steady spin: the drive holds the moment of the ground force about the axle
     assert steady(r, "drive.tau") == pytest.approx(rD * steady(r, "wheel.tire.fx"), rel=1e-6)
@@ -123,7 +124,7 @@ def test_the_carrier_feels_the_drive_reaction_about_the_axle() -> None:
     drive on its housing.  Checked through the spin-up (der(omega) = spin/rampTime, the ideal drive's ramp) and
     at steady spin; a drive whose reaction reached nothing would leave the carrier -rD*fx - J*der(omega) + tau."""
     J, d, spin, ramp = 0.01, 0.05, 11.0, 0.5  # PartialWheel's J, a bearing friction, the rig's ramp
-    r = simulate_model(REGULAR_RIG, params={"speed": 1.0, "spin": spin, "wheel.dBearing": d}, tolerance=1e-8)
+    r = simulations.simulate(REGULAR_RIG, params={"speed": 1.0, "spin": spin, "wheel.dBearing": d}, tolerance=1e-8)
     _, rD = contact_state()
     felt = r["carrier.carrier.t[2]"]  # the cut-torque into the rig's carrier, world y = the axle
     spin_up = np.where(r.time < ramp, spin / ramp, 0.0)
@@ -133,7 +134,7 @@ def test_the_carrier_feels_the_drive_reaction_about_the_axle() -> None:
     assert abs(felt[-1]) > 50 and abs(J * spin / ramp) > 0.2  # both terms matter
 
 def test_coasting_wheel_loses_energy_only_by_slip_and_bearing_friction() -> None:
-    r = simulate_model(COASTING, tolerance=1e-9)
+    r = simulations.simulate(COASTING, tolerance=1e-9)
     t = r.time
     bearing = 0.01 * r["wheel.omega"] ** 2
     slip = -r["wheel.tire.force.F"] * r["wheel.tire.vSfw"]  # power into the tire at the contact
@@ -163,14 +164,14 @@ def test_bad_wheel_input_stops_with_the_parameter_named(case: str) -> None:
 
     model, params, message = BAD_INPUT[case]
     with pytest.raises(SimulationError, match="assertion failed at t = 0") as info:
-        simulate_model(model, params=params)
+        simulations.simulate(model, params=params)
     assert message in str(info.value)
 
 
 def test_swapping_the_wheel_type_takes_one_redeclare() -> None:
     """CoastingComparison holds the coasting rig twice, the second with the IndividualRollerWheel redeclared."""
-    both = simulate_model("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-8)
-    alone = simulate_model(COASTING, tolerance=1e-8)
+    both = simulations.simulate("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-8)
+    alone = simulations.simulate(COASTING, tolerance=1e-8)
     # the untouched copy behaves exactly as the rig on its own
     np.testing.assert_allclose(np.interp(alone.time, both.time, both["singleRoller.kineticEnergy"]),
                                alone["kineticEnergy"], rtol=1e-6)
@@ -184,7 +185,7 @@ def test_swapping_the_wheel_type_takes_one_redeclare() -> None:
 
 @pytest.mark.parametrize("torque", [0.5, -0.2], ids=["forward", "backward"])
 def test_torque_drive_spins_a_lifted_wheel_against_bearing_friction(torque: float) -> None:
-    r = simulate_model("OmniWheels.Wheels.Examples.LiftedWheelSpinUp", params={"torque": torque}, tolerance=1e-9)
+    r = simulations.simulate("OmniWheels.Wheels.Examples.LiftedWheelSpinUp", params={"torque": torque}, tolerance=1e-9)
     J, d = 0.02, 0.05
     np.testing.assert_allclose(r["wheel.omega"], torque / d * (1 - np.exp(-d * r.time / J)), atol=1e-7)
     assert np.max(np.abs(r["wheel.fGround[3]"])) == 0.0  # clear of the ground
@@ -207,7 +208,7 @@ def test_coasting_individual_roller_wheel_energy_balance() -> None:
     names = [prefix + "kineticEnergy", prefix + "wheel.omega"] + [
         prefix + "wheel." + pattern.format(i=i) for i in range(1, n + 1) for pattern in per_roller]
     events = EventLog()
-    r = simulate_model("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-9, stop_time=0.5,
+    r = simulations.simulate("OmniWheels.Wheels.Examples.CoastingComparison", tolerance=1e-9, stop_time=0.5,
                        interval=2e-5, outputs=names, events=events)
 
     def g(name: str) -> np.ndarray:
@@ -232,10 +233,10 @@ def test_srw_tire_data_changes_reach_the_force_and_its_asserts(table: str) -> No
     from harness.errors import SimulationError
 
     with pytest.raises(SimulationError, match=rf"data\.{table}\.FM = -1 N is invalid"):
-        simulate_model(SRW_RIG, params={f"wheel.tire.data.{table}.FM": -1.0})
+        simulations.simulate(SRW_RIG, params={f"wheel.tire.data.{table}.FM": -1.0})
     # a valid change moves the steady force as the closed form says
     changed = {"wheel.tire.data.x2Nom.dF0": 60000.0}
-    r = simulate_model(SRW_RIG, params={"speed": 1.0, "spin": 9.0} | changed, tolerance=1e-8)
+    r = simulations.simulate(SRW_RIG, params={"speed": 1.0, "spin": 9.0} | changed, tolerance=1e-8)
     load, rD = contact_state()
     slip_velocity = math.cos(MECANUM) * (1.0 - rD * 9.0)
     slip = -slip_velocity / (rD * 9.0 + V_NUM)
@@ -264,8 +265,8 @@ def test_bad_wheel_input_stops_the_native_route_too(params: dict[str, float], me
 def test_a_yawed_rig_gives_the_same_wheel_forces_rotated(rig: str, tol: float) -> None:
     """Turning carrier and travel direction together about z changes nothing but the world axes."""
     yaw, travel = 0.7, 0.25
-    base = simulate_model(rig, params={"travelAngle": travel}, tolerance=1e-9)
-    turned = simulate_model(rig, params={"travelAngle": travel + yaw, "carrier.yaw": yaw}, tolerance=1e-9)
+    base = simulations.simulate(rig, params={"travelAngle": travel}, tolerance=1e-9)
+    turned = simulations.simulate(rig, params={"travelAngle": travel + yaw, "carrier.yaw": yaw}, tolerance=1e-9)
     scale = np.max(np.abs(base["wheel.fGround[1]"])) + np.max(np.abs(base["wheel.fGround[2]"]))
     for name in ("wheel.fGround[3]", "drive.tau", "wheel.vx", "wheel.vy"):
         np.testing.assert_allclose(turned[name], base[name], atol=tol * max(scale, 1.0), err_msg=name)

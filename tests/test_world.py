@@ -27,7 +27,6 @@ from scipy.integrate import solve_ivp
 
 from harness.errors import SimulationError
 from harness.result import Result
-from harness.simulate import simulate_model
 from harness.tmeasy import X_2NOM, X_NOM, table_at
 
 EX = "OmniWheels.Grounds.Examples."
@@ -137,7 +136,7 @@ def test_past_what_friction_holds_the_platform_slides() -> None:
     mu = table_at(M * G / 4, X_NOM, X_2NOM).FM / (M * G / 4)
     steep = math.radians(45.0)
     assert math.tan(steep) > 1.2 * mu * math.cos(math.radians(45.0))
-    r = simulate_model(EX + "MecanumOnRamp", modifiers={"world.ground.slope": steep}, stop_time=1.5)
+    r = simulations.simulate(EX + "MecanumOnRamp", modifiers={"world.ground.slope": steep}, stop_time=1.5)
     assert at(r, "platform.x", 1.5) < -0.1  # down the ramp, and faster than any creep
     assert at(r, "platform.vx", 1.5) < at(r, "platform.vx", 1.0) < 0.0
 
@@ -258,13 +257,13 @@ BAD = {
 def test_a_bad_ground_stops_the_simulation_with_its_name(case: str) -> None:
     params, message = BAD[case]
     with pytest.raises(SimulationError) as info:
-        simulate_model(EX + "OmniWheelOverStep", modifiers=params, stop_time=0.01)
+        simulations.simulate(EX + "OmniWheelOverStep", modifiers=params, stop_time=0.01)
     assert message in str(info.value)
 
 
 def test_a_ramp_of_90_degrees_or_more_is_refused() -> None:
     with pytest.raises(SimulationError) as info:
-        simulate_model(EX + "KiwiOnSlope", modifiers={"world.ground.slope": math.pi / 2}, stop_time=0.01)
+        simulations.simulate(EX + "KiwiOnSlope", modifiers={"world.ground.slope": math.pi / 2}, stop_time=0.01)
     assert "slope = 90 deg is invalid: the inclination of a ground must lie in (-90, 90) deg" in str(info.value)
 
 
@@ -289,7 +288,7 @@ def test_every_roller_meets_the_ground_that_the_world_redeclares(write_mo) -> No
     at x = 0.1 + 0.3 k, 3 mm deep) while the hub and the platform saw the example's; the wheel now
     takes the ground's parameters into its own (lint's outer-in-array rule flags the pattern).
     """
-    r = simulate_model("UserJoints.RollersOverJoints", library_file=write_mo("UserJoints", JOINTS))
+    r = simulations.simulate("UserJoints.RollersOverJoints", library_file=write_mo("UserJoints", JOINTS))
     height, length, period, position = -0.002, 0.05, 0.25, 0.33
     crossed = 0
     for i in range(1, 9):
