@@ -18,6 +18,7 @@ from harness.cosim import simulate_cs
 from harness.errors import HarnessError
 from harness.fmu import build_compiled, file_stem
 from harness.fmu.exported import describe, export_fmu
+from harness.plots import plot_outside_tube
 from harness.report import run_demo
 from harness.result import Result
 from harness.svg import write
@@ -244,7 +245,8 @@ def cmd_regress(args: argparse.Namespace) -> int:
     print(f"{'model':58s} {'signals':>7s} {'largest difference (of range)':>30s}  status")
     for model in models:
         try:
-            outcome = regress.check(model, routes.simulate(model, args.route), plot_dir=Path(args.plots))
+            result = routes.simulate(model, args.route)
+            outcome = regress.check(model, result)
         except HarnessError as error:
             failed += 1
             print(f"{model:58s} {'-':>7s} {'-':>30s}  ERROR: {error}")
@@ -254,7 +256,7 @@ def cmd_regress(args: argparse.Namespace) -> int:
         print(f"{model:58s} {len(outcome.signals):7d} {cell:>30s}  {'ok' if outcome.ok else 'FAILED'}")
         for failure in outcome.failures:
             print(f"    {failure}")
-        for plot in outcome.plots:
+        for plot in plot_outside_tube(result, outcome.reference, outcome.failing, regress.TUBE_TOL, Path(args.plots)):
             print(f"    plot: {plot}")
         failed += not outcome.ok
     print(f"{len(models) - failed} of {len(models)} models within their reference's tube (tol {regress.TUBE_TOL:g})")

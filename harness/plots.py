@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 
 from harness.result import Result  # noqa: E402
 
-__all__ = ["Reference", "plot_signals", "save_figure"]
+__all__ = ["Reference", "plot_outside_tube", "plot_signals", "save_figure"]
 
 Reference = Mapping[str, np.ndarray] | Callable[[np.ndarray], Mapping[str, np.ndarray]]
 """Either sampled values with a ``"time"`` entry (a Result qualifies), or a
@@ -173,3 +173,22 @@ def plot_signals(
         ax.set_xlabel("time [s]")
     fig.suptitle(title or base.model or "results")
     return save_figure(fig, path)
+
+
+def plot_outside_tube(result: Result, reference: Result, names: Sequence[str], tube: float,
+                      out_dir: Path) -> list[Path]:
+    """One picture per signal that left its tube: the reference, its value tube (``tube`` of its range), the result."""
+    paths = []
+    for name in names:
+        y_ref = reference[name]
+        dv = tube * max(float(np.ptp(y_ref)), 0.001)
+        fig, ax = plt.subplots(figsize=(8, 3.5))
+        ax.fill_between(reference.time, y_ref - dv, y_ref + dv, color="0.85", label=f"tube (tol {tube:g})")
+        ax.plot(reference.time, y_ref, "k-", lw=1, label="reference")
+        ax.plot(result.time, result[name], "tab:red", lw=1, label="this run")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel(name)
+        ax.legend(fontsize=8)
+        ax.set_title(f"{result.model}: {name} outside its tube", fontsize=9)
+        paths.append(save_figure(fig, out_dir / f"{result.model}.{name}.regress.png"))
+    return paths

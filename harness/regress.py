@@ -69,13 +69,18 @@ class Outcome:
 
     model: str
     signals: list[str]
+    reference: Result
     failures: list[str] = field(default_factory=list)
     changes: list[SignalChange] = field(default_factory=list)
-    plots: list[Path] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
         return not self.failures
+
+    @property
+    def failing(self) -> list[str]:
+        """The signals that left their tube, in the listing's order."""
+        return [n for n in self.signals if any(f.startswith(f"{n}:") for f in self.failures)]
 
     @property
     def largest(self) -> SignalChange | None:
@@ -191,37 +196,12 @@ def _changes(result: Result, reference: Result, signals: Sequence[str]) -> list[
     return out
 
 
-def _plot_failures(result: Result, reference: Result, failing: Sequence[str], out_dir: Path) -> list[Path]:
-    """One picture per failing signal: the reference, its value tube, and the result."""
-    import matplotlib.pyplot as plt
-
-    from harness.plots import save_figure  # first: it chooses the Agg backend
-
-    paths = []
-    for name in failing:
-        y_ref = reference[name]
-        dv = TUBE_TOL * max(float(np.ptp(y_ref)), 0.001)
-        fig, ax = plt.subplots(figsize=(8, 3.5))
-        ax.fill_between(reference.time, y_ref - dv, y_ref + dv, color="0.85", label=f"tube (tol {TUBE_TOL:g})")
-        ax.plot(reference.time, y_ref, "k-", lw=1, label="reference")
-        ax.plot(result.time, result[name], "tab:red", lw=1, label="this run")
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel(name)
-        ax.legend(fontsize=8)
-        ax.set_title(f"{result.model}: {name} outside its tube", fontsize=9)
-        paths.append(save_figure(fig, out_dir / f"{result.model}.{name}.regress.png"))
-    return paths
-
-
-def check(model: str, result: Result, *, root: Path | None = None, plot_dir: Path | None = None) -> Outcome:
+def check(model: str, result: Result, *, root: Path | None = None) -> Outcome:
     """Compare a result of ``model`` (simulated as its experiment says) with its reference."""
     reference, signals = load_reference(model, root)
-    outcome = Outcome(model, signals)
+    outcome = Outcome(model, signals, reference)
     outcome.failures = compare(result, _without_event_samples(reference, result), signals, tol=TUBE_TOL)
     outcome.changes = _changes(result, reference, signals)
-    if outcome.failures and plot_dir is not None:
-        failing = [n for n in signals if n in result and any(f.startswith(f"{n}:") for f in outcome.failures)]
-        outcome.plots = _plot_failures(result, reference, failing, plot_dir)
     return outcome
 
 

@@ -17,6 +17,7 @@ import simulations
 
 from harness import cli, library, regress, routes
 from harness.errors import HarnessError
+from harness.plots import plot_outside_tube
 from harness.result import Result
 
 EXAMPLES = regress.default_models()
@@ -31,21 +32,24 @@ def test_every_example_has_a_reference() -> None:
 
 
 @pytest.mark.parametrize("model", EXAMPLES, ids=[m.rsplit(".", 2)[-2] + "." + m.rsplit(".", 1)[-1] for m in EXAMPLES])
-def test_example_stays_within_its_reference_tube(model: str, tmp_path: Path) -> None:
-    outcome = regress.check(model, simulations.run(model), plot_dir=tmp_path)
+def test_example_stays_within_its_reference_tube(model: str) -> None:
+    outcome = regress.check(model, simulations.run(model))
     assert outcome.ok, "\n".join(outcome.failures)
 
 
 @pytest.mark.parametrize("parameter", ["speed", "spin"])
 def test_a_five_percent_change_fails_naming_the_signal_and_the_time(parameter: str, tmp_path: Path) -> None:
     value = {"speed": 1.0, "spin": 10.0}[parameter] * 1.05
-    outcome = regress.check(RIG, simulations.run(RIG, {parameter: value}), plot_dir=tmp_path)
+    result = simulations.run(RIG, {parameter: value})
+    outcome = regress.check(RIG, result)
     assert not outcome.ok
     failure = outcome.failures[0]
     signal = failure.split(":", 1)[0]
     assert signal in outcome.signals
     assert "outside the tube" in failure and "worst at t=" in failure
-    assert outcome.plots and all(p.is_file() for p in outcome.plots)  # a picture of each failing signal
+    assert signal in outcome.failing
+    pictures = plot_outside_tube(result, outcome.reference, outcome.failing, regress.TUBE_TOL, tmp_path)
+    assert len(pictures) == len(outcome.failing) and all(p.is_file() for p in pictures)
 
 
 @pytest.fixture
