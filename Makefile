@@ -52,11 +52,11 @@ $(VENV)/.bench-installed: requirements-bench.txt $(VENV)/.installed
 
 bench: $(VENV)/.bench-installed
 	$(PY) -m pytest -q -m mujoco tests/test_bench.py
-	$(PY) -m harness.bench
+	$(PY) -m harness.outputs.bench
 
 # CI: one short example on the cs route, no sweep, no MuJoCo (keeps the script working; no timing asserted).
 bench-smoke: $(VENV)/.installed
-	$(PY) -m harness.bench --smoke
+	$(PY) -m harness.outputs.bench --smoke
 
 clean:
 	rm -rf build .pytest_cache

@@ -12,16 +12,20 @@ import sys
 import time
 from pathlib import Path
 
-from harness import frontend, library, lint, om_check, regress, routes, simulate, sweep, userlib
-from harness.animate import animate
-from harness.cosim import simulate_cs
+from harness import routes
+from harness.checks import om_check, regress
+from harness.compiler import build_compiled, file_stem, frontend
+from harness.compiler.exported import describe, export_fmu
 from harness.errors import HarnessError
-from harness.fmu import build_compiled, file_stem
-from harness.fmu.exported import describe, export_fmu
-from harness.plots import plot_outside_tube
-from harness.report import run_demo
+from harness.modelica import library, lint, userlib
+from harness.modelica.svg import write
+from harness.outputs import sweep
+from harness.outputs.animate import animate
+from harness.outputs.plots import plot_outside_tube
+from harness.outputs.report import run_demo
 from harness.result import Result
-from harness.svg import write
+from harness.routes import model_exchange
+from harness.routes.co_simulation import simulate_cs
 
 LIBRARY_HELP = ("a library of your own that the model is in or uses: a .mo file or a package folder (repeatable); "
                 "OmniWheels stays loaded, and a top-level package named by the model is also looked for on the "
@@ -76,7 +80,7 @@ def cmd_build(args: argparse.Namespace) -> int:
     compiled = build_compiled(args.model, force=args.force, library_file=args.library or None)
     state = "cached" if compiled.cached else f"built in {compiled.seconds:.2f} s"
     for version, fmu in compiled.fmus.items():
-        simulate.check_valid(fmu)
+        model_exchange.check_valid(fmu)
         print(f"{args.model}: FMI {version} ME+CS {fmu} ({state})")
     return 0
 
@@ -95,7 +99,7 @@ def cmd_info(args: argparse.Namespace) -> int:
 def cmd_export(args: argparse.Namespace) -> int:
 
     fmu = export_fmu(args.model, args.fmi_version, args.out, library_file=args.library or None)
-    simulate.check_valid(fmu)
+    model_exchange.check_valid(fmu)
     print("\n".join(describe(fmu)))
     return 0
 
@@ -106,12 +110,12 @@ def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float]) -> Re
         raise UsageError(f"an FMU file is simulated on the fmu or the cs route, not {args.route!r}")
     fmu = Path(args.model)
     try:
-        t0, t1, dt, rtol = simulate.experiment_of(fmu).resolve(args.start_time, args.stop_time, args.output_interval,
-                                                               args.tolerance)
+        t0, t1, dt, rtol = model_exchange.experiment_of(fmu).resolve(args.start_time, args.stop_time,
+                                                                     args.output_interval, args.tolerance)
     except ValueError as exc:
         raise UsageError(f"{fmu}: {exc}") from None
-    run = simulate_cs if args.route == "cs" else simulate.simulate_fmu
-    return run(fmu, simulate.SolverOptions(t0, t1, dt, rtol, args.max_step), start_values=params,
+    run = simulate_cs if args.route == "cs" else model_exchange.simulate_fmu
+    return run(fmu, model_exchange.SolverOptions(t0, t1, dt, rtol, args.max_step), start_values=params,
                outputs=args.output_variables, model=fmu.stem)
 
 
@@ -177,7 +181,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             spec = frontend.resolve(model, libraries)
             build = routes.prepare(spec, "fmu", routes.Options(library_file=libraries))
             assert build.fmu is not None
-            simulate.check_valid(build.fmu)
+            model_exchange.check_valid(build.fmu)
             cls = frontend.find_class(model, libraries)
             if cls is not None and cls.experiment is not None:  # a model without one has nothing to run
                 routes.simulate(build, "fmu")

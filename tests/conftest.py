@@ -50,7 +50,7 @@ def pytest_runtest_setup(item: pytest.Item) -> None:
     ``make test-openmodelica`` and ``make bench`` run them where the tool is.
     """
     if item.get_closest_marker("openmodelica"):
-        from harness import openmodelica
+        from harness.routes import openmodelica
 
         if not openmodelica.available():
             pytest.fail(f"this test needs OpenModelica: {openmodelica.unavailable_reason()}", pytrace=False)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, line_through, quadratic_through
+from harness.checks.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, line_through, quadratic_through
 
 IRW_RIG = "OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig"
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"

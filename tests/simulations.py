@@ -14,7 +14,7 @@ from collections.abc import Mapping
 
 from harness import routes
 from harness.result import Result
-from harness.simulate import EventLog
+from harness.routes.model_exchange import EventLog
 
 ROUTE = "cs"
 

@@ -1,4 +1,4 @@
-"""The animated pages (harness.animate) in a real browser, and the kinematics they draw the reference with.
+"""The animated pages (harness.outputs.animate) in a real browser, and the kinematics they draw the reference with.
 
 The browser tests drive Debian's headless Chromium through Selenium and
 chromedriver (``make test`` installs both where it can, tools/system-packages);
@@ -24,8 +24,9 @@ import pytest
 import simulations
 from conftest import write_package
 
-from harness import animate, cli, routes
-from harness.kinematics import KiwiGeometry, MecanumGeometry, finite_roller_factor
+from harness import cli, routes
+from harness.checks.kinematics import KiwiGeometry, MecanumGeometry, finite_roller_factor
+from harness.outputs import animate
 from harness.result import Result
 
 PLATFORM_MODEL = "OmniWheels.Examples.MecanumZigzagRollers"
@@ -374,8 +375,8 @@ def test_gif_plays_the_run(which: str, platform_run, rig_run, tmp_path: Path) ->
     """An animated GIF of a few frames, each a different picture, and the report's lines that show it."""
     from PIL import Image
 
-    from harness.animation_gif import write_gif
-    from harness.report import ModelReport, animation_lines
+    from harness.outputs.animation_gif import write_gif
+    from harness.outputs.report import ModelReport, animation_lines
 
     model, run = (PLATFORM_MODEL, platform_run) if which == "platform" else (RIG_MODEL, rig_run)
     scene = animate.scene_of(*run, model=model, fps=20)

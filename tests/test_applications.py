@@ -27,9 +27,9 @@ import pytest
 import simulations
 
 from harness import routes
+from harness.checks.tmeasy import FZ_NOM, X_2NOM, X_NOM, quadratic_through
 from harness.errors import SimulationError
 from harness.result import Result
-from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, quadratic_through
 
 APP = "OmniWheels.Applications.Examples."
 SWERVE = APP + "BrakeSwerve"

@@ -8,8 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from harness import bench, mujoco_models, platforms, routes
-from harness.kinematics import MecanumGeometry, turn_while_translate
+from harness import routes
+from harness.checks import platforms
+from harness.checks.kinematics import MecanumGeometry, turn_while_translate
+from harness.outputs import bench, mujoco_models
 
 R = 0.1
 DEFAULTS = {"platform.R": R, "platform.wheel[1].R0": 0.75 * R, "platform.wheel[1].profileRadius": 0.95 * R}
@@ -42,7 +44,7 @@ def test_a_bench_row_carries_the_tracking_error_of_the_kinematic_reference(model
     assert row.position_error_plain == pytest.approx(row.position_error)
 
 
-# --- MuJoCo's step, chosen as its users would (harness.mujoco_models) -----------------------------------
+# --- MuJoCo's step, chosen as its users would (harness.outputs.mujoco_models) -----------------------------------
 
 def _euler_run(rate: float, step: float, stop: float = 4.0, interval: float = 0.01) -> mujoco_models.MujocoRun:
     """A point whose velocity relaxes at ``rate`` (1/s) onto a turning command, by explicit Euler with ``step``:

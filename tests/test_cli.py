@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from harness import cli
-from harness.fmu import build_compiled
+from harness.compiler import build_compiled
 from harness.result import Result
 
 BALL = "OmniWheels.Verification.BouncingBall"

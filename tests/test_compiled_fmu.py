@@ -1,8 +1,8 @@
 """The compiled FMUs (FMI 2.0 and 3.0, Model Exchange and Co-Simulation, CVODE inside) against closed forms.
 
 Three importers run them: fmpy's own master (``fmpy.simulate_fmu``, CS and ME),
-and the harness's cs route (:mod:`harness.cosim`).  Every expected value comes
-from :mod:`harness.oracles` or a closed form written here, never from a run of
+and the harness's cs route (:mod:`harness.routes.co_simulation`).  Every expected value comes
+from :mod:`harness.checks.oracles` or a closed form written here, never from a run of
 the model.
 """
 
@@ -19,12 +19,13 @@ import pytest
 import simulations
 from test_exporter_constructs import CASES, PACKAGE  # the construct models and their closed forms
 
-from harness import library, oracles
-from harness.cosim import simulate_cs
+from harness.checks import oracles
+from harness.compiler import build_compiled
+from harness.compiler.compiled import VERSIONS
 from harness.errors import SimulationError
-from harness.fmu import build_compiled
-from harness.fmu.compiled import VERSIONS
-from harness.simulate import EventLog, SolverOptions, validate
+from harness.modelica import library
+from harness.routes.co_simulation import simulate_cs
+from harness.routes.model_exchange import EventLog, SolverOptions, validate
 
 VERIFICATION = [c.name for c in library.simulatable_models() if c.name.startswith("OmniWheels.Verification.")]
 TIGHT = 1e-10

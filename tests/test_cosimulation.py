@@ -3,7 +3,7 @@
 The user's model lives in a temporary folder, not in the library: the forklift
 behind its inverse kinematics, ``input Real vx, vy, Omega`` and ``output Real
 x, y, psi``.  Its oracles: the integral of the commanded body velocity
-(:func:`harness.kinematics.integrate_pose`, as the platform tests judge eq. (8)),
+(:func:`harness.checks.kinematics.integrate_pose`, as the platform tests judge eq. (8)),
 and the same command computed inside the model (parameter ``inside = 1``), which
 an input step set by the master must reproduce.
 """
@@ -22,10 +22,12 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 from scipy.integrate import BDF
 
-from harness import cli, library, oracles
-from harness.fmu import build_compiled
-from harness.fmu.compiled import VERSIONS
-from harness.kinematics import integrate_pose
+from harness import cli
+from harness.checks import oracles
+from harness.checks.kinematics import integrate_pose
+from harness.compiler import build_compiled
+from harness.compiler.compiled import VERSIONS
+from harness.modelica import library
 
 FORKLIFT = """package UserCosim "A user's FMU around the forklift: body velocity commands in, pose out"
   model Forklift "The forklift behind its inverse kinematics"

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import library
+from harness.modelica import library
 from harness.result import compare
-from harness.simulate import EventLog
+from harness.routes.model_exchange import EventLog
 
 # The roller models are compared over their first roller hand-overs only: at the comparison's
 # tolerance the ME route (fmpy's loop, Python in every right-hand side) takes about 25 s per 0.1 s

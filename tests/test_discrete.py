@@ -20,11 +20,11 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import native
+from harness.compiler import build_compiled
 from harness.errors import SimulationError, UnsupportedConstructError
-from harness.fmu import build_compiled
 from harness.result import Result
-from harness.simulate import EventLog
+from harness.routes import native
+from harness.routes.model_exchange import EventLog
 
 PACKAGE = """package Discrete "Discrete-time constructs, each with a closed-form solution (tests/test_discrete.py)"
   type Mode = enumeration(idle "waiting", run "running", stop "stopped");

@@ -15,11 +15,11 @@ from pathlib import Path
 
 import pytest
 
-from harness import library
-from harness.annotations import AnnotationError, Name, parse_arguments, parse_value
-from harness.draw import Drawer, Placed
-from harness.graphics import Ellipse, Line, Polygon, Rectangle, Text
-from harness.svg import to_svg
+from harness.modelica import library
+from harness.modelica.annotations import AnnotationError, Name, parse_arguments, parse_value
+from harness.modelica.draw import Drawer, Placed
+from harness.modelica.graphics import Ellipse, Line, Polygon, Rectangle, Text
+from harness.modelica.svg import to_svg
 
 NS = "{http://www.w3.org/2000/svg}"
 

@@ -17,7 +17,7 @@ import pytest
 import simulations
 from roller_oracle import IRW_RIG, RAMP, Case, Reference, handover_times
 
-from harness.simulate import EventLog
+from harness.routes.model_exchange import EventLog
 
 G = 9.81
 

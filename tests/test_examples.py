@@ -1,6 +1,6 @@
-"""One source for what each example plots and compares: its comparisonSignals.txt (harness.examples).
+"""One source for what each example plots and compares: its comparisonSignals.txt (harness.modelica.examples).
 
-The demo's plots (harness.report), the regression run (harness.regress) and the
+The demo's plots (harness.outputs.report), the regression run (harness.checks.regress) and the
 lint rule ``example-signals`` all read the one listing; these tests check that
 they agree on every example, that no listing is left of an example that is
 gone, and that the lint rule catches an example without one.
@@ -12,7 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from harness import examples, library, lint, regress
+from harness.checks import regress
+from harness.modelica import examples, library, lint
 
 EXAMPLES = regress.default_models()
 

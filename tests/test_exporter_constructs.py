@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness.fmu import build_fmu
-from harness.simulate import EventLog, SolverOptions, simulate_fmu
+from harness.compiler import build_fmu
+from harness.routes.model_exchange import EventLog, SolverOptions, simulate_fmu
 
 PACKAGE = """
 package Constructs

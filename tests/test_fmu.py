@@ -14,10 +14,11 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import library, oracles
+from harness.checks import oracles
+from harness.compiler import build_fmu
 from harness.errors import CompileError, SimulationError, UnknownModelError, UnsupportedConstructError
-from harness.fmu import build_fmu
-from harness.simulate import EventLog, SolverOptions, simulate_fmu, validate
+from harness.modelica import library
+from harness.routes.model_exchange import EventLog, SolverOptions, simulate_fmu, validate
 
 VERIFICATION = [c.name for c in library.simulatable_models() if c.name.startswith("OmniWheels.Verification.")]
 TIGHT = 1e-10

@@ -1,6 +1,6 @@
 """The individual-roller wheel (issue 4, paper section 2.3.1) against geometry and closed forms.
 
-Oracles (:mod:`roller_oracle`, written from the documented equations, and :mod:`harness.tmeasy`):
+Oracles (:mod:`roller_oracle`, written from the documented equations, and :mod:`harness.checks.tmeasy`):
 the closed-form load ripple and its Fourier coefficient, the closed-form hand-over times, an
 independent NumPy/SciPy integration of the wheel on the rig, and the SingleRollerWheel on the
 same rig for the revolution-averaged force.
@@ -40,10 +40,10 @@ from roller_oracle import (
     ripple_height,
 )
 
-from harness import native
+from harness.checks.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, Table, line_through, quadratic_through
 from harness.errors import SimulationError
-from harness.simulate import EventLog
-from harness.tmeasy import FZ_NOM, X_2NOM, X_NOM, Y_2NOM, Y_NOM, Table, line_through, quadratic_through
+from harness.routes import native
+from harness.routes.model_exchange import EventLog
 
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs
 VARIANT_N = (6, 12)  # rigs with other roller counts, written into a copy of the library
@@ -67,7 +67,7 @@ def variants_library(folder=None):
         import tempfile
         from pathlib import Path
 
-        from harness import library
+        from harness.modelica import library
 
         folder = Path(folder) if folder is not None else Path(tempfile.mkdtemp(prefix="irw-variants-"))
         root = folder / "OmniWheels"

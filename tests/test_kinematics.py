@@ -1,4 +1,4 @@
-"""The kinematic oracle (harness.kinematics) against the paper and against derivations of its own.
+"""The kinematic oracle (harness.checks.kinematics) against the paper and against derivations of its own.
 
 Eqs. (8) and (9) are checked as printed, and against a derivation from the
 wheel layout of DESIGN.md (rolling without slip along each roller axis); the
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from harness.kinematics import (
+from harness.checks.kinematics import (
     KiwiGeometry,
     LayoutGeometry,
     MecanumGeometry,

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from harness import library
 from harness.errors import HarnessError, UnknownModelError
-from harness.mo_scan import Experiment, parse_experiment, scan_source
+from harness.modelica import library
+from harness.modelica.scan import Experiment, parse_experiment, scan_source
 
 KNOWN = {
     "OmniWheels": "package",
@@ -224,7 +224,7 @@ def test_source_hash_tracks_changes(tmp_path: Path) -> None:
     assert library.source_hash(copy) != library.source_hash()
 
 
-# Units on every Real parameter and variable: the 'unit' rule of harness.lint (tests/test_lint.py).
+# Units on every Real parameter and variable: the 'unit' rule of harness.modelica.lint (tests/test_lint.py).
 
 
 def test_the_readmes_pictures_are_in_the_repository() -> None:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from harness import library, lint
+from harness.modelica import library, lint
 
 DOC = 'annotation (Documentation(info="<html><p>Doc.</p></html>"))'
 

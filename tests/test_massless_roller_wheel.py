@@ -30,7 +30,7 @@ from roller_oracle import (
 )
 
 from harness.errors import SimulationError
-from harness.simulate import EventLog
+from harness.routes.model_exchange import EventLog
 
 MASSLESS_RIG = "OmniWheels.Wheels.Examples.MasslessRollerWheelOnRig"
 INTERVAL = 5e-4  # output interval and maximum step of the rig runs

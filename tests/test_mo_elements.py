@@ -1,10 +1,10 @@
-"""The element reader (harness.mo_elements) on one class that uses the constructs the library writes."""
+"""The element reader (harness.modelica.elements) on one class that uses the constructs the library writes."""
 
 from __future__ import annotations
 
-from harness.mo_elements import elements_of
-from harness.mo_index import LibraryIndex
-from harness.mo_scan import scan_source
+from harness.modelica.elements import elements_of
+from harness.modelica.index import LibraryIndex
+from harness.modelica.scan import scan_source
 
 SOURCE = '''within P;
 model M "A model"

@@ -10,8 +10,8 @@ import math
 
 import pytest
 
-from harness import native
 from harness.errors import CompileError, HarnessError, SimulationError, UnknownModelError
+from harness.routes import native
 
 V = "OmniWheels.Verification."
 

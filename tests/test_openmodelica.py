@@ -13,9 +13,11 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import library, om_check, openmodelica
+from harness.checks import om_check
 from harness.errors import HarnessError, UnknownModelError
+from harness.modelica import library
 from harness.result import Result
+from harness.routes import openmodelica
 
 needs_omc = pytest.mark.openmodelica
 

@@ -1,4 +1,4 @@
-"""Tests of the closed-form oracles in harness.oracles against independent facts.
+"""Tests of the closed-form oracles in harness.checks.oracles against independent facts.
 
 The oracles are the references of the verification models, so they are
 checked here without the models: the ODE residual of each closed form by
@@ -18,7 +18,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from harness import native, oracles
+from harness.checks import oracles
+from harness.routes import native
 
 VERIFICATION = "OmniWheels.Verification."
 MODELS = sorted(oracles.ORACLES)
@@ -39,7 +40,7 @@ def _derivative(f, t: np.ndarray, h: float) -> dict[str, np.ndarray]:
 
 
 def test_every_verification_model_has_an_oracle() -> None:
-    from harness import library
+    from harness.modelica import library
 
     models = {c.name for c in library.simulatable_models() if c.name.startswith(VERIFICATION)}
     assert models == set(oracles.ORACLES)

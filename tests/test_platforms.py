@@ -1,7 +1,7 @@
 """The platforms (issue 7) through the FMU route, against the kinematic equations and rigid-body statics.
 
 Oracles: eqs. (8) and (9) and the finite-roller factor k(n) of DESIGN.md, in
-NumPy (:mod:`harness.kinematics`); the paper's manoeuvre in closed form; the
+NumPy (:mod:`harness.checks.kinematics`); the paper's manoeuvre in closed form; the
 statics of a rigid body on three supports (determinate) and on four equal
 springs (the contact stiffness resolves the indeterminacy: a rigid chassis
 on equal linear springs loads them linearly in their positions).  The model's
@@ -19,10 +19,17 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import library, routes
+from harness import routes
+from harness.checks.kinematics import (
+    KiwiGeometry,
+    LayoutGeometry,
+    MecanumGeometry,
+    finite_roller_factor,
+    turn_while_translate,
+)
+from harness.checks.platforms import PLATFORM, evaluate, parameters_of, setup_of, wheel_signals
 from harness.errors import CompileError, SimulationError
-from harness.kinematics import KiwiGeometry, LayoutGeometry, MecanumGeometry, finite_roller_factor, turn_while_translate
-from harness.platforms import PLATFORM, evaluate, parameters_of, setup_of, wheel_signals
+from harness.modelica import library
 
 EX = "OmniWheels.Examples."
 G = 9.81

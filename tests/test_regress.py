@@ -15,9 +15,11 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import cli, library, regress, routes
+from harness import cli, routes
+from harness.checks import regress
 from harness.errors import HarnessError
-from harness.plots import plot_outside_tube
+from harness.modelica import library
+from harness.outputs.plots import plot_outside_tube
 from harness.result import Result
 
 EXAMPLES = regress.default_models()

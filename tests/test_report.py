@@ -1,4 +1,4 @@
-"""The demo report: one verification model and one example through :func:`harness.report.run_demo`.
+"""The demo report: one verification model and one example through :func:`harness.outputs.report.run_demo`.
 
 The example is a wheel rig whose DAE has index above one: Rumoca's own
 simulator refuses it, which the report must show as a note, not a failure,
@@ -12,9 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from harness import examples, report
 from harness.errors import SimulationError
-from harness.model_report import short_name
+from harness.modelica import examples
+from harness.outputs import report
+from harness.outputs.model_report import short_name
 
 VERIFICATION = "OmniWheels.Verification.InertiaConstantTorque"
 EXAMPLE = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"

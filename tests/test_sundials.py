@@ -14,11 +14,11 @@ from pathlib import Path
 
 import pytest
 
-from harness import frontend, library
-from harness.cosim import simulate_cs
-from harness.fmu import build_compiled, sundials
+from harness.compiler import build_compiled, frontend, sundials
+from harness.modelica import library
 from harness.result import Result, compare
-from harness.simulate import SolverOptions
+from harness.routes.co_simulation import simulate_cs
+from harness.routes.model_exchange import SolverOptions
 
 VERIFICATION = [c.name for c in library.simulatable_models() if c.name.startswith("OmniWheels.Verification.")]
 TIGHT = 1e-10

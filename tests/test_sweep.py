@@ -1,4 +1,4 @@
-"""Parameter sweeps on Dask (harness/sweep.py): a real scheduler and workers started here, and the local cluster.
+"""Parameter sweeps on Dask (harness.outputs.sweep): a real scheduler and workers started here, and the local cluster.
 
 The oracles: the same cases run one by one (simulate_cs on the same FMU, compared bit for bit), and closed
 forms: the bouncing ball's deepest penetration and top speed (energy, d = 0), an oscillator's cos(w*T) and a
@@ -18,13 +18,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness import cli, library, platforms
-from harness import sweep as sweep_module
-from harness.cosim import simulate_cs
+from harness import cli
+from harness.checks import platforms
+from harness.compiler import build_compiled
 from harness.errors import HarnessError
-from harness.fmu import build_compiled
-from harness.simulate import SolverOptions
-from harness.sweep import SweepError, Table, sweep
+from harness.modelica import library
+from harness.outputs import sweep as sweep_module
+from harness.outputs.sweep import SweepError, Table, sweep
+from harness.routes.co_simulation import simulate_cs
+from harness.routes.model_exchange import SolverOptions
 
 BALL = "OmniWheels.Verification.BouncingBall"
 G = 9.81
@@ -345,4 +347,4 @@ def test_lhs_samples_cover_each_range_once_per_stratum() -> None:
 def test_harness_sweep_is_the_api() -> None:
     import harness
 
-    assert callable(harness.sweep) and harness.sweep.sweep is sweep
+    assert callable(harness.outputs.sweep) and harness.outputs.sweep.sweep is sweep

@@ -22,9 +22,7 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import native
-from harness.errors import SimulationError
-from harness.tmeasy import (
+from harness.checks.tmeasy import (
     CX,
     DX,
     FZ_NOM,
@@ -42,6 +40,8 @@ from harness.tmeasy import (
     table_at,
     tmeasy_force,
 )
+from harness.errors import SimulationError
+from harness.routes import native
 
 PKG = "OmniWheels.Tires.Examples"
 CURVE = f"{PKG}.CharacteristicCurve"
@@ -451,7 +451,7 @@ SOURCE_MODIFIED = {"FS_above_FM": "yNom(FS=3000)", "FzNom_negative": "FzNom=-300
 @pytest.fixture(scope="session")
 def modified_library(tmp_path_factory):
     """A copy of the library with rig variants whose tire data is modified in Modelica source."""
-    from harness import library
+    from harness.modelica import library
 
     root = tmp_path_factory.mktemp("bad_input") / "OmniWheels"
     shutil.copytree(library.LIBRARY_ROOT, root)

@@ -16,10 +16,12 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import frontend, library, native, userlib
+from harness.compiler import frontend
 from harness.errors import CompileError, SimulationError
-from harness.mo_scan import scan_source
+from harness.modelica import library, userlib
+from harness.modelica.scan import scan_source
 from harness.result import Result
+from harness.routes import native
 
 REPO = Path(__file__).resolve().parents[1]
 PACKAGE = r"""package Defects "Models for the defects of issue 11, each with a closed form"
@@ -154,7 +156,7 @@ def test_quoted_identifiers(route: str, defects: Path) -> None:
 
 
 def test_fmu_identifier_of_a_quoted_name_is_a_c_name() -> None:
-    from harness.fmu.cache import model_identifier
+    from harness.compiler.cache import model_identifier
 
     ident = model_identifier(r"P.'a/b\\c \"x\"'")
     assert ident[0].isalpha() and "__" not in ident and all(c.isalnum() or c == "_" for c in ident)
@@ -292,7 +294,7 @@ def test_a_partial_model_is_not_simulated(tmp_path: Path) -> None:
 ])
 def test_state_select_that_cannot_hold_is_an_error(source: str, pattern: str, tmp_path: Path) -> None:
     """Rumoca accepts these; the exporter does not (Modelica 3.4, 4.8.7.1)."""
-    from harness.fmu import build_fmu
+    from harness.compiler import build_fmu
 
     folder = tmp_path / "S"
     folder.mkdir()

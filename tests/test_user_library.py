@@ -22,8 +22,8 @@ import numpy as np
 import pytest
 
 from harness import cli
-from harness.kinematics import LayoutGeometry, integrate_pose, tracking_metrics
-from harness.library import REPO_ROOT
+from harness.checks.kinematics import LayoutGeometry, integrate_pose, tracking_metrics
+from harness.modelica.library import REPO_ROOT
 from harness.result import Result
 
 ROUTES = ("native", "fmu", "cs")

@@ -1,7 +1,7 @@
 """Every verification model, through every route, against its closed form.
 
 At a tight tolerance each route must reproduce the oracle of
-:mod:`harness.oracles` to 1e-6 of each signal's range, also after parameters
+:mod:`harness.checks.oracles` to 1e-6 of each signal's range, also after parameters
 were changed (``start_values`` on the FMU route, ``with_params`` natively),
 and the routes must agree with each other.  The OpenModelica route is of
 the ``openmodelica`` tier (``make test-openmodelica``, where ``omc`` is).
@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 import simulations
 
-from harness import native, openmodelica, oracles
+from harness.checks import oracles
 from harness.result import Result
+from harness.routes import native, openmodelica
 
 TIGHT = 1e-10
 # The bouncing ball's third contact starts after two flights whose timing errors
@@ -67,7 +68,7 @@ def _away_from_events(model: str, time: np.ndarray, stop: float, params: dict[st
 
 
 def test_every_verification_model_has_an_oracle_and_parameter_sets() -> None:
-    from harness import library
+    from harness.modelica import library
 
     verification = {c.name for c in library.simulatable_models() if ".Verification." in c.name}
     assert verification == set(oracles.ORACLES) == set(PARAMETER_SETS)

@@ -2,7 +2,7 @@
 
 The rigs differentiate the prescribed carrier position, a DAE of index above
 one that Rumoca's own simulator does not reduce; they run on the FMU route,
-whose exporter reduces it.  Expected values come from :mod:`harness.tmeasy`
+whose exporter reduces it.  Expected values come from :mod:`harness.checks.tmeasy`
 and the slip definitions of the paper (eqs. 5 and 6), never from a simulation.
 """
 
@@ -15,8 +15,8 @@ import pytest
 import simulations
 from roller_oracle import energy_account
 
-from harness.simulate import EventLog
-from harness.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
+from harness.checks.tmeasy import CZ, V_NUM, X_2NOM, X_NOM, combined_force, table_at, tmeasy_force
+from harness.routes.model_exchange import EventLog
 
 SRW_RIG = "OmniWheels.Wheels.Examples.SingleRollerWheelOnRig"
 REGULAR_RIG = "OmniWheels.Wheels.Examples.RegularWheelOnRig"
@@ -250,8 +250,8 @@ def test_srw_tire_data_changes_reach_the_force_and_its_asserts(table: str) -> No
     ({"body.m": -1.0}, "m = -1 kg is invalid"),
 ], ids=["J_zero", "rollerAngle_out_of_range", "mass_negative"])
 def test_bad_wheel_input_stops_the_native_route_too(params: dict[str, float], message: str) -> None:
-    from harness import native
     from harness.errors import SimulationError
+    from harness.routes import native
 
     with pytest.raises(SimulationError, match="assert failed at t=0") as info:
         native.simulate(COASTING, params=params, stop_time=0.1)

@@ -25,9 +25,9 @@ import pytest
 import simulations
 from scipy.integrate import solve_ivp
 
+from harness.checks.tmeasy import X_2NOM, X_NOM, table_at
 from harness.errors import SimulationError
 from harness.result import Result
-from harness.tmeasy import X_2NOM, X_NOM, table_at
 
 EX = "OmniWheels.Grounds.Examples."
 SLOPE = math.radians(10)
@@ -132,7 +132,7 @@ def test_the_holding_torques_resolve_through_eq8_into_the_weight_down_the_ramp(o
 def test_past_what_friction_holds_the_platform_slides() -> None:
     """A Mecanum wheel pushes only along its roller axis, at 45 deg to the ramp: it holds while
     tan(alpha) <= mu*cos(45 deg), mu the largest ratio FM/Fz its tire reaches (0.96 at a quarter of the
-    weight, from the TMeasy tables, harness.tmeasy): about 34 deg.  At 45 deg it slides."""
+    weight, from the TMeasy tables, harness.checks.tmeasy): about 34 deg.  At 45 deg it slides."""
     mu = table_at(M * G / 4, X_NOM, X_2NOM).FM / (M * G / 4)
     steep = math.radians(45.0)
     assert math.tan(steep) > 1.2 * mu * math.cos(math.radians(45.0))

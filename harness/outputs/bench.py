@@ -1,0 +1,435 @@
+"""Benchmark (``make bench``): what each route costs on every example, the roller-count sweep, MuJoCo beside it.
+
+For every example and route (:mod:`harness.routes`): build time, wall time of
+the simulation (median of ``--repeat``, default 5; the cs route's integration
+as the route times it, without unpacking the FMU), real-time factor (model
+time / wall time), states and event indicators; for the platform examples also
+the trajectory error against the kinematic reference (eqs. 8/9; the
+finite-roller k(n) one for individual-roller Mecanum wheels), printed next to
+the time.  Then the cost of the individual-roller forklift (cs route, 10 s of
+the zigzag) for nRollers = 3..16 (below 5 with shorter spokes, see
+:func:`sweep_modifiers`), as a plot; then MuJoCo models of the same
+forklift and kiwi platform with roller bodies (:mod:`harness.outputs.mujoco_models`,
+bench-only dependency), run in the same process, with the ratio of real-time
+factors and each one's deviation from eqs. (8)/(9) and from the finite-roller
+reference; MuJoCo's step is chosen as its users would
+(:func:`harness.outputs.mujoco_models.choose_timestep`) and printed.  At the end one
+table of the cs route (states, steps, RHS, Jacobians, events, wall, RTF, error
+vs reference, MuJoCo's RTF and step, the ratio; ``build/bench/table.md``) and a
+profile of one run (``--profile MODEL``, default the roller forklift with
+inertia): model code and Jacobian from the runtime's counters, reading the
+outputs from a second run that records the states only, CVODE with the linear
+algebra, the root search and the outputs' evaluation as the rest.  Then the throughput of
+:mod:`harness.outputs.sweep` (cases per second on a
+local Dask cluster of 1 and of 2 workers, ``--sweep-cases`` cases of
+MecanumStraight varying the load) and its overhead per case against a bare
+``simulate_cs`` of the same FMU.  Everything goes into
+``build/bench/bench.json`` and ``build/bench/rollers.png``.
+
+``--smoke`` (``make bench-smoke``, for CI): one short example, the cs route,
+no sweep, no MuJoCo, no Dask.  Speed is measured here, never asserted in the tests.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import statistics
+import sys
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+from harness import routes
+from harness.checks import platforms
+from harness.checks.kinematics import (
+    MecanumGeometry,
+    finite_roller_factor,
+    integrate_pose,
+    tracking_metrics,
+    turn_while_translate,
+)
+from harness.compiler import frontend, read_resource
+from harness.errors import HarnessError
+from harness.modelica import library
+from harness.outputs.sweep import END_RADIUS_SHARE, CaseSpec, platform_signals, roller_modifiers, run_case
+from harness.outputs.sweep import sweep as run_sweep
+from harness.routes.co_simulation import simulate_cs
+from harness.routes.model_exchange import SolverOptions
+
+OUT = library.REPO_ROOT / "build" / "bench"
+SWEEP_MODEL = "OmniWheels.Examples.MecanumZigzagRollers"
+MANOEUVRE = 10.0  # s of the paper's zigzag
+INTERVAL = 0.01
+SMOKE_MODEL = "OmniWheels.Examples.MecanumStraight"
+BENCH_ROUTES = ("native", "fmu", "cs")
+# Against MuJoCo: the forklift with massless rollers, with roller inertia and with single-roller wheels (all
+# against the one MuJoCo forklift with roller bodies), the kiwi.
+MUJOCO_MODELS = ("OmniWheels.Examples.MecanumZigzagRollers", "OmniWheels.Examples.MecanumZigzagRollerInertia",
+                 "OmniWheels.Examples.MecanumZigzag", "OmniWheels.Examples.KiwiZigzagRollers")
+
+
+@dataclass
+class Row:
+    model: str
+    route: str
+    model_time: float
+    build_s: float | None = None
+    wall_s: float | None = None  # median
+    states: int | None = None
+    event_indicators: int | None = None
+    position_error: float | None = None  # max position error / path length
+    heading_error_deg: float | None = None
+    position_error_plain: float | None = None  # against plain eqs. (8)/(9), without the finite-roller factor
+    stats: dict[str, float] = field(default_factory=dict)
+    error: str | None = None
+
+    @property
+    def rtf(self) -> float | None:
+        return None if not self.wall_s else self.model_time / self.wall_s
+
+
+def _timed(build: routes.Build, options: routes.Options) -> tuple[float, object]:
+    t0 = time.perf_counter()
+    result = routes.simulate(build, build.route, options)
+    wall = time.perf_counter() - t0
+    return float(result.stats.get("integration_seconds", wall)), result
+
+
+def _tracking(result, build: routes.Build | None) -> tuple[float | None, float | None, float | None]:
+    """Position error / path and heading error (deg) against the reference kinematics of the example
+    (k(n) for individual-roller Mecanum wheels), and the position error against plain eqs. (8)/(9)."""
+    if build is None or build.fmu is None:
+        return None, None, None
+    if not platforms.is_platform_example(platforms.parameters_of(build.fmu)):
+        return None, None, None
+    setup = platforms.setup_of(build.fmu)
+    try:
+        _, metrics = platforms.evaluate(result, setup)
+        _, plain = platforms.evaluate(result, replace(setup, reference=setup.geometry))
+    except KeyError:
+        return None, None, None
+    return metrics.relative_position_error, metrics.max_heading_error_deg, plain.relative_position_error
+
+
+def measure(model: str, route: str, repeat: int, options: routes.Options, stop_time: float) -> Row:
+    row = Row(model, route, stop_time)
+    try:
+        build = routes.prepare(model, route, options)
+        row.build_s = build.seconds
+        row.states, row.event_indicators = build.states, build.event_indicators
+        walls, result = [], None
+        for _ in range(repeat):
+            wall, result = _timed(build, options)
+            walls.append(wall)
+        row.wall_s = statistics.median(walls)
+        row.stats = {k: float(v) for k, v in getattr(result, "stats", {}).items()}
+        cs_build = build if build.fmu is not None else None
+        if cs_build is None:
+            try:
+                cs_build = routes.prepare(model, "cs", options)
+            except HarnessError:
+                cs_build = None
+        row.position_error, row.heading_error_deg, row.position_error_plain = _tracking(result, cs_build)
+    except HarnessError as error:
+        row.error = str(error).splitlines()[0]
+    return row
+
+
+# The roller geometry of the sweep lives in harness.outputs.sweep, whose nRollers sweeps use it too.
+sweep_modifiers = roller_modifiers
+__all__ = ["END_RADIUS_SHARE", "sweep_modifiers", "main"]
+
+
+def sweep(counts: list[int], repeat: int) -> list[dict]:
+    """cs-route cost of the individual-roller forklift against nRollers."""
+    out = []
+    defaults = frontend.parameter_values(SWEEP_MODEL)
+    for n in counts:
+        options = routes.Options(stop_time=MANOEUVRE, modifiers=sweep_modifiers(n, defaults))
+        row = measure(SWEEP_MODEL, "cs", repeat, options, MANOEUVRE)
+        out.append({"nRollers": n, "modifiers": dict(options.modifiers), **asdict(row), "rtf": row.rtf})
+        _print_row(row, f"nRollers={n}")
+    return out
+
+
+THROUGHPUT_MODEL = SMOKE_MODEL
+THROUGHPUT_LOAD = "platform.mLoad"
+
+
+def sweep_throughput(cases: int, out: Path) -> dict:
+    """Cases per second of harness.outputs.sweep on 1 and 2 local workers; its overhead per case over a bare run.
+
+    The rate is that of the results' arrival from the first to the last (the
+    cluster's start-up apart, which is given on its own); the bare run is
+    ``simulate_cs`` of the same FMU with the same outputs in this process, and
+    ``run_case`` is the same plus what a case measures (the tracking metrics).
+    """
+    build = routes.prepare(THROUGHPUT_MODEL, "cs")
+    exp = library.get_class(THROUGHPUT_MODEL).experiment
+    options = SolverOptions(exp.start_time, exp.stop_time, exp.interval, exp.rtol)
+    loads = [50 + 100 * k / max(cases - 1, 1) for k in range(cases)]
+    signals = platform_signals(build.fmu)  # what the sweep records of a platform example
+    bare, measured = [], []
+    for load in loads:
+        spec = CaseSpec({THROUGHPUT_LOAD: load}, options, (), True)
+        t0 = time.perf_counter()
+        simulate_cs(build.fmu, options, start_values=spec.start_values, outputs=signals)
+        bare.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        run_case(build.fmu, "bench", spec)
+        measured.append(time.perf_counter() - t0)
+    entry: dict = {"model": THROUGHPUT_MODEL, "cases": cases, "model_time": options.stop_time - options.start_time,
+                   "bare_seconds_per_case": statistics.mean(bare),
+                   "run_case_seconds_per_case": statistics.mean(measured)}
+    for workers in (1, 2):
+        folder = out / f"sweep-{workers}w"
+        shutil.rmtree(folder, ignore_errors=True)
+        arrivals: list[float] = []
+        t0 = time.perf_counter()
+        run_sweep(THROUGHPUT_MODEL, {THROUGHPUT_LOAD: loads}, out=folder, workers=workers, plots=False,
+                  progress=lambda record: arrivals.append(time.perf_counter()))  # noqa: B023 - called in this pass
+        total = time.perf_counter() - t0
+        steady = (len(arrivals) - 1) / (arrivals[-1] - arrivals[0]) if len(arrivals) > 1 else math.nan
+        entry[f"{workers}w"] = {"cases_per_second": steady, "total_seconds": total,
+                                "start_up_seconds": arrivals[0] - t0 if arrivals else math.nan}
+    per_case = 1 / entry["1w"]["cases_per_second"]
+    entry["overhead_seconds_per_case"] = per_case - entry["bare_seconds_per_case"]
+    entry["dask_overhead_seconds_per_case"] = per_case - entry["run_case_seconds_per_case"]
+    print(f"sweep ({THROUGHPUT_MODEL.rsplit('.', 1)[-1]}, {cases} cases of {entry['model_time']:g} s): "
+          f"{entry['1w']['cases_per_second']:.2f} cases/s on 1 worker, {entry['2w']['cases_per_second']:.2f} on 2 "
+          f"(start-up {entry['1w']['start_up_seconds']:.1f} s / {entry['2w']['start_up_seconds']:.1f} s); bare run "
+          f"{1e3 * entry['bare_seconds_per_case']:.1f} ms, with the metrics "
+          f"{1e3 * entry['run_case_seconds_per_case']:.1f}"
+          f" ms, on 1 worker {1e3 * per_case:.1f} ms: overhead {1e3 * entry['overhead_seconds_per_case']:.1f} ms per "
+          f"case ({1e3 * entry['dask_overhead_seconds_per_case']:.1f} ms of it Dask's)")
+    return entry
+
+
+def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) -> list[dict]:
+    """The forklift and the kiwi in MuJoCo with roller bodies, against our cs route on the same manoeuvre."""
+    try:
+        from harness.outputs import mujoco_models
+    except ImportError as error:  # pragma: no cover - the bench extra is missing
+        print(f"MuJoCo: not run ({error}; pip install -r requirements-bench.txt)")
+        return []
+    out = []
+    runs: dict[str, object] = {}  # one MuJoCo step choice and run per robot: the forklift's serves both roller models
+    for model in MUJOCO_MODELS:
+        ours = rows.get((model, "cs"))
+        try:
+            build = routes.prepare(model, "cs", routes.Options(stop_time=MANOEUVRE))
+        except HarnessError as error:
+            print(f"MuJoCo {model}: our build failed: {error}")
+            continue
+        setup = platforms.setup_of(build.fmu)
+        if setup.kind not in runs:
+            runs[setup.kind] = mujoco_models.choose_timestep(platforms.parameters_of(build.fmu), setup, n_rollers,
+                                                             MANOEUVRE, INTERVAL)
+        choice = runs[setup.kind]
+        run = choice.run
+        vx, vy, om = turn_while_translate(run.t)
+        w = setup.geometry.inverse(vx, vy, om)
+        finite = (MecanumGeometry(setup.geometry.L, setup.geometry.W, setup.geometry.R, setup.geometry.roller_angle,
+                                  finite_roller_factor(n_rollers)) if setup.kind == "mecanum" else setup.geometry)
+        entry: dict = {"model": model, "nRollers": n_rollers, "mujoco_seconds": run.seconds,
+                       "mujoco_rtf": MANOEUVRE / run.seconds, "mujoco_steps": run.steps,
+                       "timestep": choice.timestep, "timestep_tried": choice.tried,
+                       "armature": mujoco_models.reflected_inertia(platforms.parameters_of(build.fmu), setup.n_wheels)}
+        for label, geometry in (("plain", setup.geometry), ("finite_roller", finite)):
+            ref = integrate_pose(run.t, *geometry.forward(w))
+            m = tracking_metrics(ref, run.t, run.x, run.y, run.psi, run.wheel_speeds, run.body_velocity, geometry)
+            entry[f"mujoco_position_error_{label}"] = m.relative_position_error
+            entry[f"mujoco_heading_error_deg_{label}"] = m.max_heading_error_deg
+        if ours is not None and ours.rtf:
+            entry["ours_rtf"] = ours.rtf
+            entry["rtf_ratio_ours_over_mujoco"] = ours.rtf / entry["mujoco_rtf"]
+            entry["ours_position_error"] = ours.position_error
+            entry["ours_position_error_plain"] = ours.position_error_plain
+        out.append(entry)
+        tried = ", ".join(f"{h * 1e3:g} ms " + ("unstable" if d is None else f"{100 * d:.2f}%")
+                          for h, d in choice.tried)
+        print(f"MuJoCo {model.rsplit('.', 1)[-1]} ({n_rollers} rollers, step {choice.timestep * 1e3:g} ms"
+              + (", none of 2 ms or more within 1 %" if choice.below_floor else "") + f"; tried {tried}): "
+              f"RTF {entry['mujoco_rtf']:.1f}; off eq. (8)/(9) {100 * entry['mujoco_position_error_plain']:.2f}%, "
+              f"off finite-roller {100 * entry['mujoco_position_error_finite_roller']:.2f}% of path"
+              + (f"; ours (cs) RTF {entry['ours_rtf']:.1f}, ratio {entry['rtf_ratio_ours_over_mujoco']:.2f}"
+                 if "ours_rtf" in entry else ""))
+    return out
+
+
+PROFILE_MODEL = "OmniWheels.Examples.MecanumZigzagRollerInertia"
+TABLE_COLUMNS = ("example", "states", "steps", "RHS", "Jacobians", "events", "wall s", "RTF", "error vs reference",
+                 "MuJoCo RTF (step)", "ratio ours/MuJoCo")
+
+
+def summary_table(rows: dict[tuple[str, str], Row], mujoco: list[dict]) -> list[str]:
+    """The cs route of every example as one Markdown table, MuJoCo's same robot beside it where it was run."""
+    theirs = {entry["model"]: entry for entry in mujoco}
+    lines = ["| " + " | ".join(TABLE_COLUMNS) + " |", "|" + "---|" + "---:|" * (len(TABLE_COLUMNS) - 2) + "---:|"]
+    for (model, route), row in rows.items():
+        if route != "cs" or row.error:
+            continue
+        st = row.stats
+        err = "-" if row.position_error is None else \
+            f"{100 * row.position_error:.3f} % / {row.heading_error_deg:.3f} deg"
+        mj = theirs.get(model, {})
+        cells = [model.rsplit(".", 1)[-1], _fmt(row.states, "d"), *(_fmt(st.get(k), ".0f") for k in
+                 ("steps", "rhsEvaluations", "jacobianEvaluations", "events")), _fmt(row.wall_s, ".4f"),
+                 _fmt(row.rtf, ".1f"), err,
+                 f"{mj['mujoco_rtf']:.1f} ({1e3 * mj['timestep']:g} ms)" if mj else "-",
+                 _fmt(mj.get("rtf_ratio_ours_over_mujoco"), ".2f")]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def profile(model: str, repeat: int, stop_time: float | None) -> dict:
+    """Where one cs-route run's time goes, from the runtime's counters (``solver.odeSeconds``,
+    ``solver.jacobianSeconds``) and a second run that records the states only (the output's share)."""
+    options = routes.Options(stop_time=stop_time)
+    build = routes.prepare(model, "cs", options)
+    states = list((read_resource(build.fmu) or {}).get("states", []))
+    runs = [routes.simulate(build, "cs", options).stats for _ in range(max(1, repeat))]
+    median = sorted(runs, key=lambda st: st["integration_seconds"])[len(runs) // 2]
+    quiet = statistics.median(routes.simulate(build, "cs", replace(options, outputs=states)).stats[
+        "integration_seconds"] for _ in range(max(1, repeat)))
+    total = median["integration_seconds"]
+    counted = median["odeSeconds"] + median["jacobianSeconds"]
+    output = min(max(0.0, total - quiet), max(0.0, total - counted))  # timing noise kept inside the total
+    parts = {"model code (right-hand sides, event indicators)": median["odeSeconds"],
+             "Jacobian": median["jacobianSeconds"],
+             "output: reading every variable at each output point": output,
+             "CVODE, linear algebra, root search, output evaluation (rest)": max(0.0, total - counted - output)}
+    return {"model": model, "total_seconds": total, "states_only_seconds": quiet, "parts": parts,
+            "stats": {k: v for k, v in median.items() if not k.endswith("econds")}}
+
+
+def print_profile(entry: dict) -> None:
+    st = entry["stats"]
+    print(f"profile of one run: {entry['model'].rsplit('.', 1)[-1]}, cs route, integration "
+          f"{entry['total_seconds']:.4f} s ({st.get('steps', 0):.0f} steps, {st.get('rhsEvaluations', 0):.0f} RHS, "
+          f"{st.get('rootEvaluations', 0):.0f} root evaluations, {st.get('jacobianEvaluations', 0):.0f} Jacobians)")
+    for part, seconds in entry["parts"].items():
+        share = seconds / entry["total_seconds"] if entry["total_seconds"] else 0.0
+        print(f"  {part:62s} {seconds:9.4f} s {100 * share:5.1f} %")
+    print("  (the root function's model calls are in the model code; CVODE's own work, the linear algebra, the "
+          "root search and the evaluation of the outputs with their NaN check at the end of every doStep, which a "
+          "run recording the states only does as well, have no counters of their own in the runtime)")
+
+
+def _fmt(v: float | None, spec: str) -> str:
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)
+
+
+def _print_row(row: Row, label: str | None = None) -> None:
+    name = label or row.model.replace("OmniWheels.", "")
+    if row.error:
+        print(f"{name:46s} {row.route:6s} failed: {row.error}")
+        return
+    err = "" if row.position_error is None else \
+        f"  err {100 * row.position_error:.3f}% / {row.heading_error_deg:.3f} deg"
+    if row.position_error_plain is not None and abs(row.position_error_plain - row.position_error) > 1e-12:
+        err += f" (eq. 8/9: {100 * row.position_error_plain:.2f}%)"
+    print(f"{name:46s} {row.route:6s} {row.model_time:5.1f} {_fmt(row.build_s, '8.2f')} {_fmt(row.wall_s, '9.4f')} "
+          f"{_fmt(row.rtf, '9.1f')} {_fmt(row.states, '6d')} {_fmt(row.event_indicators, '5d')}{err}")
+
+
+def plot_sweep(points: list[dict], path: Path) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    good = [p for p in points if p.get("wall_s")]
+    if not good:
+        return None
+    fig, ax = plt.subplots(figsize=(6, 4))
+    n = [p["nRollers"] for p in good]
+    ax.plot(n, [p["wall_s"] for p in good], "o-", label="wall time, cs route (s)")
+    if all(p["stats"].get("rhsEvaluations") for p in good):
+        ax2 = ax.twinx()
+        ax2.plot(n, [p["stats"]["steps"] / 1e3 for p in good], "s--", color="tab:orange", label="steps (1000)")
+        ax2.set_ylabel("CVODE steps (thousands)")
+        ax2.legend(loc="lower right")
+    ax.set_xlabel("rollers per wheel")
+    ax.set_ylabel(f"wall time for {MANOEUVRE:g} s of the zigzag (s)")
+    ax.set_title("Individual-roller Mecanum forklift: cost against nRollers")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m harness.outputs.bench", description=__doc__.splitlines()[0])
+    p.add_argument("models", nargs="*", help="default: every example")
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--routes", default=",".join(BENCH_ROUTES), help="comma-separated (native, fmu, cs, openmodelica)")
+    p.add_argument("--rollers", default="3-16",
+                   help="nRollers of the sweep, e.g. 3-16 or 6,8 ('' for none); below 5 the sweep shortens the spokes "
+                        "R0 (bigger rollers) so that the roller ends keep a radius (see sweep_modifiers)")
+    p.add_argument("--no-mujoco", action="store_true")
+    p.add_argument("--profile", default=PROFILE_MODEL, metavar="MODEL",
+                   help="the example whose cs-route time is split into model code, Jacobian, output and the rest "
+                        "('' for none)")
+    p.add_argument("--sweep-cases", type=int, default=24,
+                   help="cases of the Dask sweep's throughput run on 1 and 2 workers (0: none)")
+    p.add_argument("--smoke", action="store_true", help="CI: one short example, cs route, no sweep, no MuJoCo")
+    p.add_argument("--out", type=Path, default=OUT)
+    args = p.parse_args(argv)
+    if args.smoke:
+        models, chosen, repeat, counts, mujoco = [SMOKE_MODEL], ["cs"], 1, [], False
+    else:
+        models = args.models or [c.name for c in library.simulatable_models() if ".Examples." in c.name]
+        chosen, repeat, mujoco = [r for r in args.routes.split(",") if r], args.repeat, not args.no_mujoco
+        counts = []
+        for part in filter(None, args.rollers.split(",")):
+            lo, _, hi = part.partition("-")
+            counts += list(range(int(lo), int(hi or lo) + 1))
+    args.out.mkdir(parents=True, exist_ok=True)
+    print(f"{'model':46s} {'route':6s} {'T/s':>5s} {'build s':>8s} {'wall s':>9s} {'RTF':>9s} {'states':>6s} "
+          f"{'ev.i.':>5s}  (wall: median of {repeat}; err: max position error / path, heading)")
+    rows: dict[tuple[str, str], Row] = {}
+    for model in models:
+        exp = library.get_class(model).experiment
+        is_zigzag = "Zigzag" in model and not args.smoke
+        stop = MANOEUVRE if is_zigzag else (exp.stop_time - exp.start_time if exp else 1.0)
+        options = routes.Options(stop_time=MANOEUVRE if is_zigzag else None)
+        for route in chosen:
+            # The Python-loop ME route of a 10 s individual-roller run takes minutes: once is enough.
+            reps = 1 if (route in ("fmu", "native") and "Roller" in model) else repeat
+            row = measure(model, route, reps, options, stop)
+            rows[(model, route)] = row
+            _print_row(row)
+    report: dict = {"created": time.strftime("%Y-%m-%d %H:%M:%S"), "python": sys.version.split()[0],
+                    "repeat": repeat, "rows": [{**asdict(r), "rtf": r.rtf} for r in rows.values()]}
+    if counts:
+        report["rollers"] = sweep(counts, repeat)
+        figure = plot_sweep(report["rollers"], args.out / "rollers.png")
+        if figure:
+            print(f"roller-count plot: {figure}")
+    if args.sweep_cases and not args.smoke:
+        report["sweep"] = sweep_throughput(args.sweep_cases, args.out)
+    if mujoco:
+        report["mujoco"] = mujoco_side_by_side(rows)
+    table = summary_table(rows, report.get("mujoco", []))
+    print("\n".join(["", f"cs route, one run ({time.strftime('%Y-%m-%d %H:%M')}, load "
+                     f"{os.getloadavg()[0]:.1f}; wall: median of {repeat})", *table]))
+    (args.out / ("table-smoke.md" if args.smoke else "table.md")).write_text("\n".join(table) + "\n")
+    profiled = SMOKE_MODEL if args.smoke else args.profile
+    if profiled and "cs" in chosen:
+        report["profile"] = profile(profiled, repeat, MANOEUVRE if "Zigzag" in profiled and not args.smoke else None)
+        print_profile(report["profile"])
+    path = args.out / ("bench-smoke.json" if args.smoke else "bench.json")
+    path.write_text(json.dumps(report, indent=1))
+    print(f"results: {path}")
+    return 1 if any(r.error for r in rows.values()) else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
