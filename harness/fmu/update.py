@@ -92,22 +92,29 @@ def build(flat: FlatModel, state_names: list[str], resolve: Callable[[ca.MX], ca
     the relations read as right limits.
     """
     memory = memory_of(flat)
-    resolve = _with_rates(flat, state_names, resolve, derivatives)
     by_name = {m.name: m for m in memory}
     atom_memory = [by_name[f"__when_{k}"].symbol for k in range(len(flat.atoms))]
-    atoms_now = [resolve(a.expression) for a in flat.atoms]
-    fire = [_fire(t.atoms, atoms_now, atom_memory) for t in flat.triggers]
-
     discrete = list(flat.discrete.values())
-    values: list[ca.MX] = []
     for d in discrete:
-        value: ca.MX = d.pre
         always = [b for b in d.branches if b.trigger is None]
         if always and len(d.branches) > 1:
             raise UnsupportedConstructError(flat.name, f"{d.name} is given both outside and inside when-clauses "
                                             f"({always[0].origin})", [d.name])
-        for b in reversed(d.branches):
-            v = resolve(b.value)
+    # Everything the pass reads, resolved in one call, so that the algebraics they share are built once.
+    branches = [b for d in discrete for b in d.branches]
+    resolved = _with_rates(flat, state_names, resolve, derivatives,
+                           [a.expression for a in flat.atoms] + [b.value for b in branches]
+                           + [r.value for r in flat.reinits])
+    atoms_now = resolved[:len(flat.atoms)]
+    branch_values = iter(resolved[len(flat.atoms):len(flat.atoms) + len(branches)])
+    reinit_values = resolved[len(flat.atoms) + len(branches):]
+    fire = [_fire(t.atoms, atoms_now, atom_memory) for t in flat.triggers]
+
+    values: list[ca.MX] = []
+    for d in discrete:
+        value: ca.MX = d.pre
+        resolved_branches = [next(branch_values) for _ in d.branches]
+        for b, v in reversed(list(zip(d.branches, resolved_branches, strict=True))):
             value = v if b.trigger is None else ca.if_else(fire[b.trigger], v, value)
         values.append(value)
 
@@ -124,7 +131,6 @@ def build(flat: FlatModel, state_names: list[str], resolve: Callable[[ca.MX], ca
     if current:
         values = _settle_order(flat, discrete, values)
     rest = atoms_now + fire
-    reinit_values = [resolve(r.value) for r in flat.reinits]
     terminate_fire = [fire[t.trigger] for t in flat.terminates]
     if current:
         # Everything else reads the discrete variables' new values of this pass.
@@ -150,34 +156,38 @@ def build(flat: FlatModel, state_names: list[str], resolve: Callable[[ca.MX], ca
 
 
 def _with_rates(flat: FlatModel, state_names: list[str], resolve: Callable[[ca.MX], ca.MX],
-                derivatives: list[ca.MX]) -> Callable[[ca.MX], ca.MX]:
-    """``resolve``, and the rate placeholders of dae.py's right limits replaced by dg/dt along the solution."""
-    if not flat.rates:
-        return resolve
+                derivatives: list[ca.MX], exprs: list[ca.MX]) -> list[ca.MX]:
+    """``exprs`` resolved, and the rate placeholders of dae.py's right limits replaced by dg/dt along the
+    solution: one directional derivative of all crossing functions g along (1, xdot) in (t, x).
+
+    All rates at once: a jacobian and a substitution per rate copied the states' derivatives into each
+    (24 copies in MecanumZigzagRollers), and every later substitution of the pass walked all of them.
+    """
+    out = _resolve_all(resolve, exprs + [g for _, g in flat.rates])
+    if not flat.rates or not exprs:
+        return out[:len(exprs)]
+    g = ca.vertcat(*[ca.vec(e) for e in out[len(exprs):]])
     symbols = {s.name: s.symbol for s in flat.of_role("state")}
-    x = ca.vertcat(*[symbols[n] for n in state_names]) if state_names else ca.MX(0, 1)
-    xdot = ca.vertcat(*derivatives) if derivatives else ca.MX(0, 1)
-    placeholders, rates = [], []
+    along = ca.vertcat(flat.time, *[symbols[n] for n in state_names])
+    rates = ca.jtimes(g, along, ca.vertcat(ca.MX(1), *derivatives))
     current = [d.symbol for d in flat.discrete.values()]
-    held = [d.pre for d in flat.discrete.values()]
-    for placeholder, g in flat.rates:
-        g = resolve(g)
-        rate = ca.jacobian(g, flat.time)
-        if state_names:
-            rate = rate + ca.mtimes(ca.jacobian(g, x), xdot)
-        if current:
-            # the direction of motion as the solver saw it, with the values held before this
-            # pass (the new ones may depend on the very relation being read)
-            rate = ca.substitute([rate], current, held)[0]
-        placeholders.append(placeholder)
-        rates.append(rate)
+    if current:
+        # the direction of motion as the solver saw it, with the values held before this
+        # pass (the new ones may depend on the very relation being read)
+        rates = ca.substitute([rates], current, [d.pre for d in flat.discrete.values()])[0]
+    return list(ca.substitute(out[:len(exprs)], [p for p, _ in flat.rates], ca.vertsplit(rates)))
 
-    def with_rates(expr: ca.MX) -> ca.MX:
-        expr = resolve(expr)
-        return ca.substitute([expr], placeholders, rates)[0] if ca.depends_on(expr, ca.vertcat(*placeholders)) \
-            else expr
 
-    return with_rates
+def _resolve_all(resolve: Callable[[ca.MX], ca.MX], exprs: list[ca.MX]) -> list[ca.MX]:
+    """``[resolve(e) for e in exprs]`` in a single call of ``resolve``."""
+    if not exprs:
+        return []
+    exprs = [e if isinstance(e, ca.MX) else ca.MX(e) for e in exprs]
+    offsets = [0]
+    for e in exprs:
+        offsets.append(offsets[-1] + e.numel())
+    parts = ca.vertsplit(resolve(ca.vertcat(*[ca.vec(e) for e in exprs])), offsets)
+    return [ca.reshape(part, e.shape) for part, e in zip(parts, exprs, strict=True)]
 
 
 def _fire(atom_ids: list[int], now: list[ca.MX], before: list[ca.MX]) -> ca.MX:
