@@ -194,6 +194,17 @@ CASES: dict[str, tuple[dict[str, str | None], str, str]] = {
             'L.Force f "Force";', 'L.Force f "Force";\n  outer Pin q "A pin found outside" '
             'annotation (Placement(transformation(extent={{-10,20},{10,40}})));').replace(
             "p.x = x0;", f"for i in 1:1 loop\n    p.x = x0 + 0*q.x; {MARK}\n  end for;")}, "outer-in-array", "Part.mo"),
+    "diagram_text_over_a_label": (_replace(  # told once, not again in the class that extends Run
+        "Examples/Run.mo", "Diagram(coordinateSystem(extent={{-100,-100},{100,100}}))",
+        'Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={Text(extent={{-44,-3},{-16,3}}, '
+        'textString="the first part")})') | {
+        "Examples/package.order": "Run\nRunLonger\n",
+        "Examples/RunLonger.mo": f'''within L.Examples;
+model RunLonger "Run, for longer"
+  extends L.Examples.Run;
+  annotation (experiment(StartTime=0, StopTime=2, Interval=0.01, Tolerance=1e-6), {DOC[len("annotation ("):-1]});
+end RunLonger;
+'''}, "diagram-text", "Examples/Run.mo:2"),
     "unbalanced_connector": (_replace("Pin.mo", 'flow L.Force f "Force into the component";',
                                       'L.Force f "Force, no longer a flow";'), "connector-balance", "Pin.mo:2"),
 }

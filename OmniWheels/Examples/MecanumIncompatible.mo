@@ -29,8 +29,8 @@ equation
     experiment(StartTime=0, StopTime=5, Interval=0.01, Tolerance=1e-8),
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Text(extent={{-86,-14},{-54,-24}}, textColor={0,0,0}, textString="w0 = {5, 5, 5, -5}"),
-      Text(extent={{-40,60},{0,52}}, textColor={0,0,0}, textString="least squares of the command"),
-      Text(extent={{64,-14},{96,-24}}, textColor={0,0,0}, textString="odometry")}),
+      Text(extent={{-40,66},{0,58}}, textColor={0,0,0}, textString="least squares of the command"),
+      Text(extent={{72,-14},{100,-24}}, textColor={0,0,0}, textString="odometry")}),
     Documentation(info="<html>
 <p>
 Four wheel speeds over-determine the three components of a Mecanum platform's

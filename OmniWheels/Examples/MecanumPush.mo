@@ -30,7 +30,7 @@ equation
   annotation (
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
       Text(extent={{-36,-24},{-4,-34}}, textColor={0,0,0}, textString="eq. (8)"),
-      Text(extent={{40,76},{100,66}}, textColor={0,0,0}, textString="push at the centre of mass")}),
+      Text(extent={{46,76},{100,66}}, textColor={0,0,0}, textString="push at the centre of mass")}),
     experiment(StartTime=0, StopTime=4, Interval=0.005, Tolerance=1e-8),
     Documentation(info="<html>
 <p>

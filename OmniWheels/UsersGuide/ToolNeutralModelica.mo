@@ -36,7 +36,12 @@ binding. Until December 2026 the first form made every roller of an
 <a href=\"modelica://OmniWheels.Wheels.IndividualRollerWheel\">IndividualRollerWheel</a>
 use the longitudinal <code>2*FzNom</code> table along its rolling direction in
 OpenModelica (its curve parameters differed by up to 13 times their range from
-the pip route's).
+the pip route's). Where the declaration carries no field modifiers, Rumoca
+keeps a whole binding but evaluates it once: a record bound whole,
+<code>comp(t=other)</code>, keeps the value <code>other</code> had when the model
+was compiled, and a later change of <code>other.FM</code> (an FMU's parameter)
+does not reach <code>comp.t.FM</code>; handed on field by field it does
+(checked with Rumoca 0.10.2 on both its own simulator and the compiled FMUs, December 2026).
 </p>
 <p>
 <strong>What the library does instead.</strong> Record parameters carry their

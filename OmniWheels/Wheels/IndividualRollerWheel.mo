@@ -54,7 +54,7 @@ equation
 
   annotation (
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Text(extent={{-90,-76},{90,-90}}, textColor={64,64,64}, textString="per roller: tire forces along its axis and its rolling direction, spin dynamics")}),
+      Text(extent={{-90,-4},{90,-18}}, textColor={64,64,64}, textString="per roller: tire forces along its axis and its rolling direction, spin dynamics")}),
     Documentation(info="<html>
 <p>
 The omnidirectional wheel built as the paper builds it in section 2.3.1:

@@ -34,7 +34,7 @@ equation
 
   annotation (
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Text(extent={{-90,-76},{90,-90}}, textColor={64,64,64}, textString="rollers: rolling without slip; axial tire at the contact")}),
+      Text(extent={{-90,-4},{90,-18}}, textColor={64,64,64}, textString="rollers: rolling without slip; axial tire at the contact")}),
     Documentation(info="<html>
 <p>
 The individual-roller wheel of

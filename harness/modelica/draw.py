@@ -79,10 +79,10 @@ _FALLBACK = Layer(DEFAULT_EXTENT, True, (
 class Drawer:
     """Builds the :class:`Scene` of a class's icon or diagram from a library."""
 
-    def __init__(self, root: Path | None = None) -> None:
-        """Scan the library at *root* (default: OmniWheels)."""
+    def __init__(self, root: Path | None = None, index: LibraryIndex | None = None) -> None:
+        """Scan the library at *root* (default: OmniWheels), or draw from the *index* of it already made."""
         self.root = Path(root or library.LIBRARY_ROOT)
-        self.index = LibraryIndex(library.find_classes(self.root))
+        self.index = index if index is not None else LibraryIndex(library.find_classes(self.root))
         self._annotations: dict[tuple[str, str], Call | None] = {}
 
     # --- annotations -----------------------------------------------------------------------

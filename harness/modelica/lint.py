@@ -39,6 +39,11 @@ Each rule returns :class:`Finding` objects that name the file and line
     every example of a library with reference results (``ReferenceResults``
     beside it) has its ``comparisonSignals.txt``, the one listing of what it
     plots and compares (:mod:`harness.modelica.examples`).
+``diagram-text``
+    no two texts of a model's diagram overlap (its own texts, and the
+    labels of its components' icons: two components' labels, or a label and
+    a text of the diagram's own); an overlap is told where it first appears,
+    not again in every class that extends it;
 ``matrix-derivative``
     no equation multiplies ``der(...)`` by a matrix parameter (``I*der(w) =
     ...``) unless it is bound to ``diagonal(...)`` or ``identity(...)``: solve
@@ -56,8 +61,11 @@ from pathlib import Path
 
 from harness.errors import HarnessError
 from harness.modelica import examples, library
+from harness.modelica.annotations import AnnotationError
 from harness.modelica.connectors import connector_balance
+from harness.modelica.draw import Drawer, Placed
 from harness.modelica.elements import Component, Elements, Modifier
+from harness.modelica.graphics import Text
 from harness.modelica.index import LibraryIndex
 from harness.modelica.scan import (
     LibraryScanError,
@@ -664,6 +672,68 @@ def rule_outer_in_array(ctx: _Context) -> Iterable[Finding]:
                                           f"{cls.short_name} and use that")
 
 
+# --- diagrams -----------------------------------------------------------------------------------
+
+# Two text boxes overlap when they share more than this share of the smaller one's area.
+TEXT_OVERLAP = 0.05
+
+_TextBox = tuple[str, str, tuple[float, float, float, float]]  # owner, text, (x0, y0, x1, y1)
+
+
+def _text_box(placed: Placed) -> _TextBox:
+    assert isinstance(placed.item, Text)
+    (x1, y1), (x2, y2) = placed.item.extent
+    (ax, ay), (bx, by) = placed.transform((x1, y1)), placed.transform((x2, y2))
+    text = placed.text if placed.text is not None else placed.item.text
+    return placed.owner, text, (min(ax, bx), min(ay, by), max(ax, bx), max(ay, by))
+
+
+def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
+    """The area two boxes share, as a share of the smaller one's (0 for a box without area)."""
+    width, height = min(a[2], b[2]) - max(a[0], b[0]), min(a[3], b[3]) - max(a[1], b[1])
+    smaller = min((a[2] - a[0]) * (a[3] - a[1]), (b[2] - b[0]) * (b[3] - b[1]))
+    return width * height / smaller if width > 0 and height > 0 and smaller > 0 else 0.0
+
+
+def _overlapping_texts(drawer: Drawer, name: str) -> set[tuple[_TextBox, _TextBox]]:
+    """The pairs of overlapping texts in the diagram of *name* (one component's own texts are its icon's affair)."""
+    try:
+        scene = drawer.diagram(name)
+    except (AnnotationError, HarnessError, ValueError):
+        return set()  # an annotation that cannot be read: the placement rule and draw say so
+    boxes = [_text_box(p) for p in scene.items if isinstance(p.item, Text)]
+    boxes = [b for b in boxes if b[1].strip()]
+    pairs = set()
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1:]:
+            if a[0] and a[0].split(".")[0] == b[0].split(".")[0]:
+                continue  # one component's icon with its connectors
+            if _overlap(a[2], b[2]) > TEXT_OVERLAP:
+                pairs.add((a, b) if a <= b else (b, a))
+    return pairs
+
+
+def rule_diagram_text(ctx: _Context) -> Iterable[Finding]:
+    drawer = Drawer(ctx.root, ctx.index)
+    seen: dict[str, set[tuple[_TextBox, _TextBox]]] = {}
+
+    def overlaps(name: str) -> set[tuple[_TextBox, _TextBox]]:
+        if name not in seen:
+            seen[name] = _overlapping_texts(drawer, name) if name in drawer.index.classes else set()
+        return seen[name]
+
+    for cls in ctx.classes:
+        if cls.short or cls.kind not in ("model", "block"):
+            continue
+        inherited = set().union(*(overlaps(n) for n in ctx.index.ancestry(cls.name) if n != cls.name))
+        for a, b in sorted(overlaps(cls.name) - inherited):
+            def label(box: _TextBox) -> str:
+                return f"'{box[1]}' ({'the diagram' if not box[0] else box[0]})"
+            yield ctx.finding(cls, None, "diagram-text",
+                              f"in the diagram of {cls.short_name} the texts {label(a)} and {label(b)} overlap: "
+                              f"move one of them")
+
+
 RULES: dict[str, Callable[[_Context], Iterable[Finding]]] = {
     "documentation": rule_documentation,
     "unit": rule_unit,
@@ -677,6 +747,7 @@ RULES: dict[str, Callable[[_Context], Iterable[Finding]]] = {
     "example-signals": rule_example_signals,
     "matrix-derivative": rule_matrix_derivative,
     "outer-in-array": rule_outer_in_array,
+    "diagram-text": rule_diagram_text,
 }
 
 

@@ -158,8 +158,8 @@ equation
 
   annotation (
     Diagram(coordinateSystem(extent={{-100,-100},{100,100}}), graphics={
-      Text(extent={{-40,-24},{0,-34}}, textColor={0,0,0}, textString="drive[nWheels]"),
-      Text(extent={{40,-24},{80,-34}}, textColor={0,0,0}, textString="wheel[nWheels]")}),
+      Text(extent={{-40,-38},{0,-48}}, textColor={0,0,0}, textString="drive[nWheels]"),
+      Text(extent={{40,-38},{80,-48}}, textColor={0,0,0}, textString="wheel[nWheels]")}),
     Documentation(info="<html>
 <p>
 What both platforms share: a
