@@ -46,7 +46,7 @@ def test_demo_writes_plots_results_and_report(demo: Path) -> None:
         diagram = demo / f"{model}.diagram.svg"
         assert ET.parse(diagram).getroot().get("data-model") == model
         assert f"]({diagram.name}) | ![" in text  # beside the plot
-        assert (demo / "results" / f"{model}.fmu.csv").exists()
+        assert (demo / "results" / f"{model}.cs.csv").exists()
         assert _table_row(text, model).endswith("| ok |")
     assert (demo / "results" / f"{VERIFICATION}.native.csv").exists()
     # The example row: states, event indicators, build, fmu time with its real-time factor.
@@ -54,7 +54,7 @@ def test_demo_writes_plots_results_and_report(demo: Path) -> None:
     assert len(cells) == 8
     assert int(cells[1]) > 0
     assert "real time" in cells[4]
-    csv_header = (demo / "results" / f"{EXAMPLE}.fmu.csv").read_text(encoding="utf-8").splitlines()[0]
+    csv_header = (demo / "results" / f"{EXAMPLE}.cs.csv").read_text(encoding="utf-8").splitlines()[0]
     for signal in examples.signals_of(EXAMPLE, ()):
         assert f'"{signal}"' in csv_header
 

@@ -247,7 +247,7 @@ def test_a_compiler_crash_becomes_an_error_naming_the_model(tmp_path: Path) -> N
 
 def test_the_crash_probe_runs_only_for_risky_sources() -> None:
     """The library has no class-extends: its loads pay nothing for the probe."""
-    assert frontend._crash_risk(userlib.resolve("OmniWheels.Examples.MecanumStraight", None)) == ""
+    assert frontend.crash_risk(userlib.resolve("OmniWheels.Examples.MecanumStraight", None)) == ""
 
 
 def test_a_front_end_error_without_position_gets_one(tmp_path: Path) -> None:

@@ -34,7 +34,7 @@ from harness.modelica import library, userlib
 from harness.modelica.scan import Experiment, LibraryScanError, ModelicaClass, read_source
 from harness.modelica.userlib import LibraryPaths, Sources
 
-__all__ = ["LibraryPaths", "ModelSpec", "class_description", "dae", "experiment_of", "find_class", "load",
+__all__ = ["LibraryPaths", "ModelSpec", "class_description", "crash_risk", "dae", "experiment_of", "find_class", "load",
            "parameter_values", "resolve", "source_key"]
 
 Modifiers = Mapping[str, float]
@@ -149,7 +149,7 @@ def load(model: str, *, library_file: LibraryPaths = None) -> rumoca.Model:
     cached = _models.get(key)
     if cached is not None:
         return cached
-    risky = _crash_risk(sources)
+    risky = crash_risk(sources)
     if risky:
         probe_load(sources, model, risky)
     try:
@@ -253,7 +253,7 @@ def _modified_source(model: str, values: Modifiers, library_file: LibraryPaths) 
     return name, [*userlib.paths(library_file), path]
 
 
-def _crash_risk(sources: Sources) -> str:
+def crash_risk(sources: Sources) -> str:
     """Where the user's sources hold a construct rumoca 0.10.2 is known to crash on ('' if none).
 
     ``model extends B`` (a class-extends) makes its compiler die with a
@@ -282,7 +282,7 @@ def probe_load(sources: Sources, model: str, risk: str) -> None:
     Rumoca's crash is a signal to the whole process, which no Python
     handler survives, so the risky compile runs first where a crash costs
     only the child (about the time of one load, and only for sources that
-    hold a risky construct, see :func:`_crash_risk`).  A compile error in
+    hold a risky construct, see :func:`crash_risk`).  A compile error in
     the child is left to the in-process load, which reports it as usual.
     """
     script = ("import sys, rumoca\n"

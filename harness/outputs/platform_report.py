@@ -25,8 +25,6 @@ from harness.routes.model_exchange import EventLog
 __all__ = ["EXAMPLES_PACKAGE", "is_platform_example_model", "platform_details", "platform_table", "run_platform"]
 
 EXAMPLES_PACKAGE = "OmniWheels.Examples"
-# The report's key and file name of the FMU column (whatever route report.FMU_ROUTE runs it on).
-ROUTE = "fmu"
 
 
 def is_platform_example_model(model: str) -> bool:
@@ -46,16 +44,16 @@ def run_platform(model: str, out_dir: Path, tolerance: float | None):
     try:
         t = time.perf_counter()
         result = routes.simulate(info, FMU_ROUTE, routes.Options(tolerance=tolerance), events=events)
-        rep.sim_seconds[ROUTE] = time.perf_counter() - t
+        rep.sim_seconds[FMU_ROUTE] = time.perf_counter() - t
     except HarnessError as exc:
         rep.failures.append(f"{FMU_ROUTE}: {exc}")
         return rep
-    rep.results[ROUTE] = result
+    rep.results[FMU_ROUTE] = result
     integration = result.stats.get("integration_seconds")
     if integration:
         rep.integration_seconds = float(integration)
     rep.events = len(events.times)
-    result.to_csv(out_dir / "results" / f"{model}.{ROUTE}.csv")
+    result.to_csv(out_dir / "results" / f"{model}.{FMU_ROUTE}.csv")
     rep.notes += [f"warning: {w}" for w in result.warnings]
     try:
         setup = setup_of(info.fmu)
@@ -104,7 +102,7 @@ def platform_table(reports: list, tolerance: float | None) -> list[str]:
     ]
     for r in reports:
         m, s = r.metrics, r.setup
-        sim = r.sim_seconds.get(ROUTE)
+        sim = r.sim_seconds.get(FMU_ROUTE)
         spent = r.integration_seconds or sim
         rtf = f"{r.model_time / spent:.0f}" if spent and r.model_time else "-"
         if m is not None and s is not None:
@@ -129,8 +127,8 @@ def platform_details(r) -> list[str]:
     for figure in r.figures:
         lines += [f"![{figure.stem}]({figure.name})", ""]
     lines += animation_lines(r)
-    if ROUTE in r.results:
-        lines.append(f"- result: [`results/{r.model}.{ROUTE}.csv`](results/{r.model}.{ROUTE}.csv)")
+    if FMU_ROUTE in r.results:
+        lines.append(f"- result: [`results/{r.model}.{FMU_ROUTE}.csv`](results/{r.model}.{FMU_ROUTE}.csv)")
     lines += [f"- {note}" for note in r.notes]
     if r.failures:
         lines += ["", "Failures:", "", "```", *r.failures, "```"]

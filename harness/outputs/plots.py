@@ -34,7 +34,8 @@ _ERROR_FLOOR = 1e-17
 # A signal whose values all stay below this is zero up to round-off: drawn on a fixed axis, not as noise.
 _ROUND_OFF = 1e-10
 
-_ROUTE_STYLES = {"native": ("tab:blue", "-"), "fmu": ("tab:orange", "--"), "openmodelica": ("tab:green", "-.")}
+_ROUTE_STYLES = {"native": ("tab:blue", "-"), "cs": ("tab:orange", "--"), "fmu": ("tab:purple", ":"),
+                 "openmodelica": ("tab:green", "-.")}
 
 
 def save_figure(fig, path: Path, dpi: int = 100) -> Path:

@@ -2,7 +2,7 @@
 
 :func:`run_demo` takes each simulatable model through the whole tool chain:
 it builds the FMU, simulates the model with Rumoca's own simulator (route
-``native``) and with the FMU (route ``fmu``) and compares the two routes.
+``native``) and with the compiled FMU (route ``cs``) and compares the two routes.
 Part one, the models of ``OmniWheels.Verification``: each route is also
 compared with the model's closed-form solution from :mod:`harness.checks.oracles`.
 Part two, the examples (every other simulatable model): the signals of
@@ -70,7 +70,7 @@ from harness.routes.model_exchange import EventLog
 
 __all__ = ["DemoFailed", "ModelReport", "SignalError", "compare_to_oracle", "compare_routes", "run_demo"]
 
-ROUTES = ("native", "fmu")
+ROUTES = ("native", FMU_ROUTE)
 # csv-compare tolerance of the pass/fail tube (the Modelica Association default).
 TUBE_TOL = 2e-3
 # Points of the reference drawn inside each contact, which is shorter than an output interval.
@@ -195,10 +195,10 @@ def _simulate_routes(rep: ModelReport, spec: ModelSpec, info: routes.Build | Non
     options = routes.Options(tolerance=tolerance)
     runs: dict[str, Callable[[], Result]] = {
         "native": lambda: routes.simulate(spec, "native", options),
-        "fmu": lambda: routes.simulate(info, FMU_ROUTE, options, events=fmu_events),
+        FMU_ROUTE: lambda: routes.simulate(info, FMU_ROUTE, options, events=fmu_events),
     }
     for route in ROUTES:
-        if route == "fmu" and info is None:
+        if route == FMU_ROUTE and info is None:
             continue
         try:
             t = time.perf_counter()
@@ -216,14 +216,14 @@ def _simulate_routes(rep: ModelReport, spec: ModelSpec, info: routes.Build | Non
 
 
 def _compare_both_routes(rep: ModelReport, names: Sequence[str] | None) -> None:
-    """fmu against native on *names* (None: every signal both have) into ``rep.vs_routes``, if both ran."""
+    """The cs route against native on *names* (None: every signal both have) into ``rep.vs_routes``, if both ran."""
     if not set(ROUTES) <= set(rep.results):
         return
-    a, b = rep.results["native"], rep.results["fmu"]
+    a, b = rep.results["native"], rep.results[FMU_ROUTE]
     try:
         rep.vs_routes = compare_routes(a, b, names if names is not None else [n for n in a.names if n in b])
     except ValueError as exc:
-        rep.failures.append(f"native vs fmu: {exc}")
+        rep.failures.append(f"native vs cs: {exc}")
 
 
 def _units(info: routes.Build | None, signals: Sequence[str]) -> dict[str, str]:
@@ -291,7 +291,7 @@ def _run_verification(model: str, out_dir: Path, tolerance: float | None) -> Mod
             for message in compare(result, reference, tol=TUBE_TOL):
                 rep.failures.append(f"{route} vs oracle (tube tol {TUBE_TOL:g}): {message}")
             if model in oracles.CONTACTS:
-                found = fmu_events.times if route == "fmu" else event_times(result)
+                found = fmu_events.times if route == FMU_ROUTE else event_times(result)
                 summary, failure = _event_check(model, route, np.asarray(found), contacts, exp.stop_time)
                 rep.event_errors[route] = summary
                 if failure:
@@ -317,18 +317,18 @@ def _run_example(model: str, out_dir: Path, tolerance: float | None) -> ModelRep
     _simulate_routes(rep, spec, info, out_dir, tolerance, native_refusal_is_note=True)
     states = (read_resource(info.fmu) or {}).get("states", []) if info is not None else []
     signals = examples.signals_of(model, states)
-    fmu_result = rep.results.get("fmu")
+    fmu_result = rep.results.get(FMU_ROUTE)
     if fmu_result is not None:
         missing = [s for s in signals if s not in fmu_result]
         if missing:
-            rep.failures.append(f"plot: no signal(s) {', '.join(missing)} in the fmu result "
+            rep.failures.append(f"plot: no signal(s) {', '.join(missing)} in the cs result "
                                 f"(see {examples.listing_path(model)})")
             signals = tuple(s for s in signals if s in fmu_result)
     _compare_both_routes(rep, signals)
     description = library.get_class(model).description
     title = f"{model}\n{description}" if description else model
     if "native" not in rep.results and rep.notes:
-        title += "\n(fmu route only; native route not run)"
+        title += "\n(cs route only; native route not run)"
     _plot(rep, out_dir, signals, info, title)
     _draw(rep, out_dir)
     if fmu_result is not None and info is not None:
@@ -365,7 +365,7 @@ def _build_cell(r: ModelReport) -> str:
 
 def _fmu_cell(r: ModelReport) -> str:
     """FMU simulation time with its real-time factor (model time / wall time)."""
-    wall = r.sim_seconds.get("fmu")
+    wall = r.sim_seconds.get(FMU_ROUTE)
     cell = _num(wall, ".3f")
     if wall and r.model_time:
         cell += f" ({r.model_time / wall:.3g}× real time)"
@@ -396,16 +396,16 @@ def _verification_table(reports: list[ModelReport], tolerance: float | None) -> 
         f"Pass/fail: csv-compare tube with tol {TUBE_TOL:g} against the oracle, and the number of "
         "located contact events. Build time marked *(cached)* when the FMU came from the cache.",
         "",
-        "| model | states | event indicators | nonlinear blocks | build s | native s | fmu s "
-        "| native vs oracle | fmu vs oracle | native vs fmu | status |",
+        "| model | states | event indicators | nonlinear blocks | build s | native s | cs s "
+        "| native vs oracle | cs vs oracle | native vs cs | status |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in reports:
         lines.append(
             f"| {short_name(r.model)} | {_num(r.states, 'd')} | {_num(r.event_indicators, 'd')} "
             f"| {_num(r.nonlinear_blocks, 'd')} | {_build_cell(r)} | {_num(r.sim_seconds.get('native'), '.3f')} "
-            f"| {_num(r.sim_seconds.get('fmu'), '.3f')} | {_num(_worst(r.vs_oracle.get('native')), '.2e')} "
-            f"| {_num(_worst(r.vs_oracle.get('fmu')), '.2e')} | {_num(_worst(r.vs_routes), '.2e')} "
+            f"| {_num(r.sim_seconds.get(FMU_ROUTE), '.3f')} | {_num(_worst(r.vs_oracle.get('native')), '.2e')} "
+            f"| {_num(_worst(r.vs_oracle.get(FMU_ROUTE)), '.2e')} | {_num(_worst(r.vs_routes), '.2e')} "
             f"| {_status(r)} |"
         )
     return lines
@@ -419,11 +419,11 @@ def _example_table(reports: list[ModelReport], tolerance: float | None) -> list[
         "",
         f"Tolerance: {tol}. The examples have no closed form: each is simulated on the FMU route and, "
         "where Rumoca's own simulator can run it, on the native route (it reduces no DAE index, so a "
-        "wheel on a prescribed carrier does not run there: a note, not a failure). *native vs fmu* is "
+        "wheel on a prescribed carrier does not run there: a note, not a failure). *native vs cs* is "
         "the largest difference of the plotted signals at the output points both routes have (event "
         "instants excluded), relative to each signal's peak. Real-time factor = model time / wall time.",
         "",
-        "| model | states | event indicators | build s | fmu s | native s | native vs fmu | status |",
+        "| model | states | event indicators | build s | cs s | native s | native vs cs | status |",
         "|---|---:|---:|---:|---:|---|---:|---|",
     ]
     for r in reports:
@@ -449,7 +449,7 @@ def _details(r: ModelReport) -> list[str]:
         lines += ["| signal | comparison | max abs error | max rel error | at t [s] |",
                   "|---|---|---:|---:|---:|"]
         rows = [(f"{route} vs oracle", e) for route, errs in r.vs_oracle.items() for e in errs]
-        rows += [("fmu vs native", e) for e in r.vs_routes]
+        rows += [("cs vs native", e) for e in r.vs_routes]
         for what, e in sorted(rows, key=lambda row: row[1].signal):
             lines.append(f"| `{e.signal}` | {what} | {e.max_abs:.3e} | {e.max_rel:.3e} | {e.t_worst:.6g} |")
         lines.append("")
