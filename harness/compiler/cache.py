@@ -69,7 +69,8 @@ def _versions() -> str:
 
 
 # The modules of the translation; the compiled FMUs add the code generator and the runtime to their key.
-_TRANSLATION_MODULES = ("__init__.py", "cache.py", "dae.py", "values.py", "builtins.py", "hybrid.py", "causalize.py")
+_TRANSLATION_MODULES = ("__init__.py", "cache.py", "flat.py", "dae.py", "declarations.py", "expressions.py",
+                        "events.py", "values.py", "builtins.py", "hybrid.py", "causalize.py")
 
 
 def _translation_hash() -> str:

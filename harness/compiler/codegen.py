@@ -40,12 +40,14 @@ stays MX.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import casadi as ca
 
 from harness.compiler import update
 from harness.compiler.causalize import ExplicitModel
+from harness.compiler.flat import FlatModel
 
 FUNCTIONS = ("ow_pre", "ow_ode", "ow_ind", "ow_jac", "ow_out", "ow_check", "ow_update", "ow_start")
 SOLVER_TOLERANCE = "solver.tolerance"
@@ -131,6 +133,188 @@ def _resolver(em: ExplicitModel) -> dict[str, ca.MX]:
     return values
 
 
+class _Layout:
+    """The FMU's variables in value-reference order, and the expressions ``ow_out`` computes for its outputs.
+
+    In this order: time, parameters, inputs, the discrete memory, the solver
+    settings, the states, then the outputs (derivatives, dependent parameters,
+    algebraics, assertion and Newton monitors, event indicators) and the
+    solver's statistics.
+    """
+
+    def __init__(self) -> None:
+        self.variables: list[Variable] = [Variable("time", 0, "time", description="Simulation time", unit="s")]
+        self.y: list[ca.MX] = []
+        self.assertions: list[AssertionInfo] = []
+        self.residuals: list[tuple[str, int]] = []
+
+    def add(self, name: str, kind: str, **kw) -> Variable:
+        v = Variable(name, len(self.variables), kind, **kw)
+        self.variables.append(v)
+        return v
+
+    def lay_out(self, em: ExplicitModel, upd: update.Update, values: dict[str, ca.MX],
+                resolve: Callable[[ca.MX], ca.MX], xdot: list[ca.MX], z: list[ca.MX], z_origin: list[str], *,
+                tolerance: float, max_step: float) -> None:
+        flat, add, y = em.flat, self.add, self.y
+        for s in flat.of_role("parameter"):
+            add(s.name, "parameter", start=s.start, description=s.description or "", unit=s.unit)
+        self.input_offset = len(self.variables)
+        for s in flat.of_role("input"):
+            add(s.name, "input", start=s.start, description=s.description or "",
+                unit=s.unit if s.type == "Real" else None, type=s.type)
+        self.discrete_offset = len(self.variables)
+        for m in upd.memory:
+            kind = "discrete" if m.kind not in ("flag", "memory", "terminate", "relation") else "internal"
+            add(m.name, kind, start=m.start,
+                description=m.description, unit=m.unit, type=_TYPES.get(m.kind, "Real"))
+        add(SOLVER_TOLERANCE, "solver", start=tolerance, description="Relative tolerance of CVODE (> 0)", unit="1")
+        add(SOLVER_MAX_STEP, "solver", start=max_step, description="Maximum step of CVODE (> 0)", unit="s")
+        self.state_offset = len(self.variables)
+        for s in em.states:
+            add(s.name, "state", start=s.start, description=s.description or "", unit=s.unit, nominal=s.nominal)
+        self.out_offset = len(self.variables)
+        for k, (s, e) in enumerate(zip(em.states, xdot, strict=False)):
+            add(f"der({s.name})", "derivative", state_of=self.state_offset + k, unit=rate_unit(s.unit),
+                description=f"time derivative of {s.name}")
+            y.append(e)
+        for s in flat.of_role("dependent"):
+            add(s.name, "calculated", description=s.description or "", unit=s.unit)
+            y.append(resolve(s.start_expr))
+        for s in flat.of_role("algebraic", "alias"):
+            if s.name in values:
+                expr = values[s.name]
+            elif str(s.symbol) in values:
+                expr = values[str(s.symbol)]
+            else:
+                continue
+            add(s.name, "output" if s.is_output else "local", description=s.description or "", unit=s.unit)
+            y.append(expr)
+        monitor_first = len(y)
+        for k, a in enumerate(flat.assertions):
+            flag = add(f"__assert_{k}", "monitor", description=a.message[:200])
+            y.append(resolve(a.violated))
+            first = len(self.variables)
+            for j, arg in enumerate(a.arguments):
+                add(f"__assert_{k}_{j}", "monitor")
+                y.append(resolve(arg))
+            self.assertions.append(AssertionInfo(a.message, flag.vr, first, len(a.arguments), a.level == "warning",
+                                                 a.at_end))
+        for k, (names, res) in enumerate(em.nonlinear_residuals):
+            v = add(f"__residual_{k}", "monitor", description=f"Newton residual of {names}")
+            y.append(resolve(res))
+            self.residuals.append((names, v.vr))
+        self.monitors = slice(monitor_first, len(y))
+        self.indicator_offset = len(self.variables)
+        for k, (e, origin) in enumerate(zip(z, z_origin, strict=False)):
+            add(f"__event_indicator_{k}", "indicator", description=f"zero crossing of {origin}"[:200])
+            y.append(e)
+        self.n_out = len(y)
+        self.seconds = add(SOLVER_SECONDS[0], "statistic", description="CPU seconds spent in the derivatives and "
+                           "event indicators", unit="s")
+        add(SOLVER_SECONDS[1], "statistic", description="CPU seconds spent in the Jacobian", unit="s")
+
+
+def _zero_crossings(flat: FlatModel, resolve: Callable[[ca.MX], ca.MX],
+                    fixed: set[str]) -> tuple[list[ca.MX], list[str]]:
+    """The event indicators: the zero crossings that can change between events (with their origins)."""
+    z, z_origin = [], []
+    for crossing in flat.zero_crossings:
+        e = resolve(crossing.expression)
+        if e.is_constant() or all(str(v) in fixed for v in ca.symvar(e)):
+            continue  # constant between events: it never crosses zero during integration
+        z.append(e)
+        z_origin.append(crossing.origin)
+    return z, z_origin
+
+
+def _vec(items: list) -> ca.MX:
+    return ca.vertcat(*items) if items else ca.MX(0, 1)
+
+
+@dataclass
+class _Functions:
+    """The model's CasADi functions, as the runtime calls them, and what their sizes tell."""
+
+    functions: list[ca.Function]
+    expanded: bool  # SX (expanded) rather than MX
+    n_q: int  # parametric subexpressions, computed once by ow_pre
+    jacobian_nonzeros: int
+
+
+def _functions(flat: FlatModel, upd: update.Update, t: ca.MX, x: list[ca.MX], p: list[ca.MX], xdot: list[ca.MX],
+               z: list[ca.MX], y: list[ca.MX], x0: list[ca.MX], layout: _Layout) -> _Functions:
+    """ow_pre, ow_ode, ow_ind, ow_jac, ow_out, ow_check, ow_update and ow_start of the model."""
+    tv, xv, pv = t, _vec(x), _vec(p)
+    # One MX function of everything, then SX when it expands (no rootfinder inside).
+    pre_syms = [d.pre for d in flat.discrete.values()]
+    if pre_syms and (xdot or z or y):
+        # pre(v) outside the event update: between events it equals the value held
+        held = ca.substitute(xdot + z + y, pre_syms, [d.symbol for d in flat.discrete.values()])
+        xdot, z, y = list(held[:len(xdot)]), list(held[len(xdot):len(xdot) + len(z)]), list(held[len(xdot) + len(z):])
+    d_pre = ca.MX.sym("d_pre", len(upd.memory))  # the runtime passes d here too; the expressions read it from p
+    full = ca.Function("ow_all", [tv, xv, pv, d_pre],
+                       [_vec(xdot), _vec(z), _vec(y), _vec(upd.x_new), _vec(upd.d_new), _vec(x0), upd.next_time])
+    try:
+        sx_full = full.expand()
+        expanded = True
+    except RuntimeError:
+        sx_full = full
+        expanded = False
+    Sym = ca.SX if expanded else ca.MX
+    ts, xs, ps, ds = Sym.sym("t"), Sym.sym("x", len(x)), Sym.sym("p", len(p)), Sym.sym("d", len(upd.memory))
+    outs = sx_full(ts, xs, ps, ds)
+    outs = list(outs) if isinstance(outs, (list, tuple)) else [outs]
+    # Common subexpressions: the substitutions of the sorted assignments rebuild
+    # the same subexpressions many times over (a carrier's axes once per roller
+    # and per use); merged, the derivatives of the 4x6-roller forklift shrink
+    # from 133k to 8k operations, and so do the Jacobian and the compile time.
+    outs = ca.cse(outs)
+    f_xdot, f_z, f_y, f_xnew, f_dnew, f_x0, f_tnext = outs
+    _dependencies(layout.variables, ca.Function("ow_deps", [ts, xs, ps, ds], [f_y]), out_offset=layout.out_offset,
+                  state_offset=layout.state_offset, n_params=len(flat.of_role("parameter")),
+                  input_offset=layout.input_offset, n_inputs=len(flat.of_role("input")))
+    # Parameter-only work, once: q holds what depends on p (and the discrete memory) alone.
+    if len(p):
+        extracted, qsyms, qvals = ca.extract_parametric([f_xdot, f_z, f_y, f_xnew, f_dnew, f_tnext], ps,
+                                                           {"extract_trivial": True})
+    else:
+        extracted, qsyms, qvals = [f_xdot, f_z, f_y, f_xnew, f_dnew, f_tnext], [], []
+    qs = ca.vertcat(*qsyms) if qsyms else Sym(0, 1)
+    qv = ca.vertcat(*qvals) if qvals else Sym(0, 1)
+    # An extracted part may itself refer to earlier extracted parts (seen with an
+    # expanded Newton iteration): resolve them in terms of p alone.
+    for _ in range(50):
+        if not qsyms or not ca.depends_on(qv, qs):
+            break
+        qv = ca.substitute(qv, qs, qv)
+    e_xdot, e_z, e_y, e_xnew, e_dnew, e_tnext = extracted
+    jac = ca.cse(ca.jacobian(e_xdot, xs)) if len(x) else Sym(0, 0)
+    monitors = layout.monitors
+    functions = [
+        ca.Function("ow_pre", [ps], [qv]),
+        ca.Function("ow_ode", [ts, xs, qs], [e_xdot, e_z]),
+        ca.Function("ow_ind", [ts, xs, qs], [e_z]),
+        ca.Function("ow_jac", [ts, xs, qs], [jac]),
+        ca.Function("ow_out", [ts, xs, qs], [e_y]),
+        ca.Function("ow_check", [ts, xs, qs], [e_y[monitors.start:monitors.stop]]),
+        ca.Function("ow_update", [ts, xs, qs, ds], [e_xnew, e_dnew, e_tnext]),
+        # From the start expressions themselves: an unexpanded f_x0 is a call of
+        # ow_all, which depends (structurally) on every input.
+        ca.Function("ow_start", [ps], [f_x0]) if expanded else ca.Function("ow_start", [pv], [_vec(x0)]),
+    ]
+    return _Functions(functions, expanded, int(qs.numel()), int(jac.nnz()))
+
+
+def _translation_unit(identifier: str, name: str, members: list[ca.Function]) -> str:
+    """One C file of CasADi's code generator (its helpers are static in each)."""
+    cg = ca.CodeGenerator(f"{identifier}_{name}.c", {"with_header": False, "casadi_real": "double",
+                                                    "casadi_int": "long long int"})
+    for f in members:
+        cg.add(f)
+    return cg.dump()
+
+
 def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float, max_step: float,
              start_time: float, stop_time: float) -> ModelCode:
     """The C functions and tables of ``em``; ``tolerance`` and ``max_step`` are the solver settings' defaults."""
@@ -150,190 +334,48 @@ def generate(em: ExplicitModel, identifier: str, *, token: str, tolerance: float
     for name, expr in em.aliases.items():
         values[name] = resolve(expr)
 
-    params = flat.of_role("parameter")
-    inputs = flat.of_role("input")
-    states = em.states
+    params, inputs, states = flat.of_role("parameter"), flat.of_role("input"), em.states
     # The discrete memory d follows the parameters: the model's functions read both as one vector.
     xdot = [values[str(flat.derivatives[s.name])] for s in states]
     upd = update.build(flat, [s.name for s in states], resolve, xdot)
     p = [s.symbol for s in params] + [s.symbol for s in inputs] + upd.symbols
     x = [s.symbol for s in states]
-    t = flat.time
-
     # when-conditions' relations are among the zero crossings (dae.py registers them)
-    z, z_origin = [], []
-    fixed = {str(v) for v in p}
-    for crossing in flat.zero_crossings:
-        e = resolve(crossing.expression)
-        if e.is_constant() or all(str(v) in fixed for v in ca.symvar(e)):
-            continue  # constant between events: it never crosses zero during integration
-        z.append(e)
-        z_origin.append(crossing.origin)
-
-    # Variables: time, parameters, solver settings, states, then ow_out's outputs.
-    variables: list[Variable] = [Variable("time", 0, "time", description="Simulation time", unit="s")]
-
-    def add(name: str, kind: str, **kw) -> Variable:
-        v = Variable(name, len(variables), kind, **kw)
-        variables.append(v)
-        return v
-
-    for s in params:
-        add(s.name, "parameter", start=s.start, description=s.description or "", unit=s.unit)
-    input_offset = len(variables)
-    for s in inputs:
-        add(s.name, "input", start=s.start, description=s.description or "", unit=s.unit if s.type == "Real" else None,
-            type=s.type)
-    discrete_offset = len(variables)
-    for m in upd.memory:
-        kind = "discrete" if m.kind not in ("flag", "memory", "terminate", "relation") else "internal"
-        add(m.name, kind, start=m.start,
-            description=m.description, unit=m.unit, type=_TYPES.get(m.kind, "Real"))
-    add(SOLVER_TOLERANCE, "solver", start=tolerance, description="Relative tolerance of CVODE (> 0)", unit="1")
-    add(SOLVER_MAX_STEP, "solver", start=max_step, description="Maximum step of CVODE (> 0)", unit="s")
-    state_offset = len(variables)
-    for s in states:
-        add(s.name, "state", start=s.start, description=s.description or "", unit=s.unit, nominal=s.nominal)
-    out_offset = len(variables)
-    y: list[ca.MX] = []
-    for k, (s, e) in enumerate(zip(states, xdot, strict=False)):
-        add(f"der({s.name})", "derivative", state_of=state_offset + k, unit=rate_unit(s.unit),
-            description=f"time derivative of {s.name}")
-        y.append(e)
-    for s in flat.of_role("dependent"):
-        add(s.name, "calculated", description=s.description or "", unit=s.unit)
-        y.append(resolve(s.start_expr))
-    for s in flat.of_role("algebraic", "alias"):
-        if s.name in values:
-            expr = values[s.name]
-        elif str(s.symbol) in values:
-            expr = values[str(s.symbol)]
-        else:
-            continue
-        add(s.name, "output" if s.is_output else "local", description=s.description or "", unit=s.unit)
-        y.append(expr)
-    assertions: list[AssertionInfo] = []
-    monitor_first = len(y)
-    for k, a in enumerate(flat.assertions):
-        flag = add(f"__assert_{k}", "monitor", description=a.message[:200])
-        y.append(resolve(a.violated))
-        first = len(variables)
-        for j, arg in enumerate(a.arguments):
-            add(f"__assert_{k}_{j}", "monitor")
-            y.append(resolve(arg))
-        assertions.append(AssertionInfo(a.message, flag.vr, first, len(a.arguments), a.level == "warning",
-                                        a.at_end))
-    residuals: list[tuple[str, int]] = []
-    for k, (names, res) in enumerate(em.nonlinear_residuals):
-        v = add(f"__residual_{k}", "monitor", description=f"Newton residual of {names}")
-        y.append(resolve(res))
-        residuals.append((names, v.vr))
-    monitor_slice = slice(monitor_first, len(y))
-    indicator_offset = len(variables)
-    for k, (e, origin) in enumerate(zip(z, z_origin, strict=False)):
-        add(f"__event_indicator_{k}", "indicator", description=f"zero crossing of {origin}"[:200])
-        y.append(e)
-    n_out = len(y)
-    seconds = add(SOLVER_SECONDS[0], "statistic", description="CPU seconds spent in the derivatives and event "
-                  "indicators", unit="s")
-    add(SOLVER_SECONDS[1], "statistic", description="CPU seconds spent in the Jacobian", unit="s")
-
+    z, z_origin = _zero_crossings(flat, resolve, {str(v) for v in p})
+    layout = _Layout()
+    layout.lay_out(em, upd, values, resolve, xdot, z, z_origin, tolerance=tolerance, max_step=max_step)
     x0 = [ca.MX(s.start) if s.start_expr is None else resolve(s.start_expr) for s in states]
     x0 += [ca.MX(m.start) if m.start_expr is None else resolve(m.start_expr) for m in upd.memory]
-
-    def vec(items: list) -> ca.MX:
-        return ca.vertcat(*items) if items else ca.MX(0, 1)
-
-    tv, xv, pv = t, vec(x), vec(p)
-    # One MX function of everything, then SX when it expands (no rootfinder inside).
-    pre_syms = [d.pre for d in flat.discrete.values()]
-    if pre_syms and (xdot or z or y):
-        # pre(v) outside the event update: between events it equals the value held
-        held = ca.substitute(xdot + z + y, pre_syms, [d.symbol for d in flat.discrete.values()])
-        xdot, z, y = list(held[:len(xdot)]), list(held[len(xdot):len(xdot) + len(z)]), list(held[len(xdot) + len(z):])
-    d_pre = ca.MX.sym("d_pre", len(upd.memory))  # the runtime passes d here too; the expressions read it from p
-    full = ca.Function("ow_all", [tv, xv, pv, d_pre],
-                       [vec(xdot), vec(z), vec(y), vec(upd.x_new), vec(upd.d_new), vec(x0), upd.next_time])
-    try:
-        sx_full = full.expand()
-        expanded = True
-    except RuntimeError:
-        sx_full = full
-        expanded = False
-    Sym = ca.SX if expanded else ca.MX
-    ts, xs, ps, ds = Sym.sym("t"), Sym.sym("x", len(x)), Sym.sym("p", len(p)), Sym.sym("d", len(upd.memory))
-    outs = sx_full(ts, xs, ps, ds)
-    outs = list(outs) if isinstance(outs, (list, tuple)) else [outs]
-    # Common subexpressions: the substitutions of the sorted assignments rebuild
-    # the same subexpressions many times over (a carrier's axes once per roller
-    # and per use); merged, the derivatives of the 4x6-roller forklift shrink
-    # from 133k to 8k operations, and so do the Jacobian and the compile time.
-    outs = ca.cse(outs)
-    f_xdot, f_z, f_y, f_xnew, f_dnew, f_x0, f_tnext = outs
-    _dependencies(variables, ca.Function("ow_deps", [ts, xs, ps, ds], [f_y]), out_offset=out_offset,
-                  state_offset=state_offset, n_params=len(params), input_offset=input_offset, n_inputs=len(inputs))
-    # Parameter-only work, once: q holds what depends on p (and the discrete memory) alone.
-    if len(p):
-        extracted, qsyms, qvals = ca.extract_parametric([f_xdot, f_z, f_y, f_xnew, f_dnew, f_tnext], ps,
-                                                           {"extract_trivial": True})
-    else:
-        extracted, qsyms, qvals = [f_xdot, f_z, f_y, f_xnew, f_dnew, f_tnext], [], []
-    qs = ca.vertcat(*qsyms) if qsyms else Sym(0, 1)
-    qv = ca.vertcat(*qvals) if qvals else Sym(0, 1)
-    # An extracted part may itself refer to earlier extracted parts (seen with an
-    # expanded Newton iteration): resolve them in terms of p alone.
-    for _ in range(50):
-        if not qsyms or not ca.depends_on(qv, qs):
-            break
-        qv = ca.substitute(qv, qs, qv)
-    e_xdot, e_z, e_y, e_xnew, e_dnew, e_tnext = extracted
-    jac = ca.cse(ca.jacobian(e_xdot, xs)) if len(x) else Sym(0, 0)
-
-    funcs = [
-        ca.Function("ow_pre", [ps], [qv]),
-        ca.Function("ow_ode", [ts, xs, qs], [e_xdot, e_z]),
-        ca.Function("ow_ind", [ts, xs, qs], [e_z]),
-        ca.Function("ow_jac", [ts, xs, qs], [jac]),
-        ca.Function("ow_out", [ts, xs, qs], [e_y]),
-        ca.Function("ow_check", [ts, xs, qs], [e_y[monitor_slice.start:monitor_slice.stop]]),
-        ca.Function("ow_update", [ts, xs, qs, ds], [e_xnew, e_dnew, e_tnext]),
-        # From the start expressions themselves: an unexpanded f_x0 is a call of
-        # ow_all, which depends (structurally) on every input.
-        ca.Function("ow_start", [ps], [f_x0]) if expanded else ca.Function("ow_start", [pv], [vec(x0)]),
-    ]
+    built = _functions(flat, upd, flat.time, x, p, xdot, z, layout.y, x0, layout)
     # Two translation units that gcc compiles side by side: the Jacobian (the largest
-    # function by far) and the rest.  CasADi's helpers are static in each.
-    def unit(name: str, members: list[ca.Function]) -> str:
-        cg = ca.CodeGenerator(f"{identifier}_{name}.c", {"with_header": False, "casadi_real": "double",
-                                                        "casadi_int": "long long int"})
-        for f in members:
-            cg.add(f)
-        return cg.dump()
-
-    jac_source = unit("jac", [f for f in funcs if f.name() == "ow_jac"])
+    # function by far) and the rest.
+    jac_source = _translation_unit(identifier, "jac", [f for f in built.functions if f.name() == "ow_jac"])
+    variables = layout.variables
     integers = [(name, len(variables) + k) for k, name in enumerate(STATISTICS)]
-    info = _model_info(flat.name, token, variables, states, assertions, residuals, n_params=len(params),
-                       state_offset=state_offset, out_offset=out_offset, n_out=n_out, n_z=len(z),
-                       monitors=(out_offset + monitor_slice.start, monitor_slice.stop - monitor_slice.start),
-                       n_d=len(upd.memory), n_q=int(qs.numel()), seconds_vr=seconds.vr,
-                       start_time=start_time, stop_time=stop_time, discrete_offset=discrete_offset,
-                       inputs=(input_offset, len(inputs)),
+    monitors = layout.monitors
+    info = _model_info(flat.name, token, variables, states, layout.assertions, layout.residuals,
+                       n_params=len(params), state_offset=layout.state_offset, out_offset=layout.out_offset,
+                       n_out=layout.n_out, n_z=len(z),
+                       monitors=(layout.out_offset + monitors.start, monitors.stop - monitors.start),
+                       n_d=len(upd.memory), n_q=built.n_q, seconds_vr=layout.seconds.vr,
+                       start_time=start_time, stop_time=stop_time, discrete_offset=layout.discrete_offset,
+                       inputs=(layout.input_offset, len(inputs)),
                        terminate_messages=upd.terminate_messages,
                        uses_flags=(1 if flat.uses_initial else 0) | (2 if flat.samples else 0))
-    source = unit("model", [f for f in funcs if f.name() != "ow_jac"]) + "\n" + info
+    source = _translation_unit(identifier, "model", [f for f in built.functions if f.name() != "ow_jac"]) + "\n" + info
     counts = {
         "states": len(x),
         "event_indicators": len(z),
         "parameters": len(p),
-        "parametric_subexpressions": int(qs.numel()),
-        "outputs": n_out,
-        "jacobian_nonzeros": int(jac.nnz()),
+        "parametric_subexpressions": built.n_q,
+        "outputs": layout.n_out,
+        "jacobian_nonzeros": built.jacobian_nonzeros,
         "nonlinear_blocks": sum(1 for b in em.blocks if not b.linear),
         "discrete_variables": len(flat.discrete),
         "when_conditions": len(flat.atoms),
     }
-    return ModelCode(identifier, variables, integers, source, len(x), len(z), state_offset, indicator_offset,
-                     expanded, counts, jac_source)
+    return ModelCode(identifier, variables, integers, source, len(x), len(z), layout.state_offset,
+                     layout.indicator_offset, built.expanded, counts, jac_source)
 
 
 def rate_unit(unit: str | None) -> str | None:
