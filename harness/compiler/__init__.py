@@ -44,7 +44,7 @@ def _modifier_tag(modifiers: Modifiers | None) -> str:
 
 
 def build_fmu(
-    model: str,
+    model: str | frontend.ModelSpec,
     *,
     library_file: frontend.LibraryPaths = None,
     cache_dir: Path | None = None,
@@ -72,16 +72,21 @@ def _as_me(info: CompiledInfo) -> BuildInfo:
 
 
 def build_compiled(
-    model: str,
+    model: str | frontend.ModelSpec,
     *,
     library_file: frontend.LibraryPaths = None,
     cache_dir: Path | None = None,
     force: bool = False,
     modifiers: Modifiers | None = None,
 ) -> CompiledInfo:
-    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu)."""
+    """Build (or fetch from the cache) the compiled FMI 2.0 and 3.0 FMUs (ME + CS) of ``model`` (see build_fmu).
+
+    ``model`` is a name (in OmniWheels or ``library_file``) or a resolved
+    :class:`~harness.compiler.frontend.ModelSpec`, whose library it takes.
+    """
     t0 = time.perf_counter()
-    exp = frontend.experiment_of(model, library_file=library_file)
+    spec = frontend.resolve(model, library_file)
+    model, library_file, exp = spec.name, spec.library_file, spec.experiment
     options = ExportOptions(exp.start_time, exp.stop_time, exp.tolerance or 1e-6, exp.interval)
     cvode = cvode_tag(sundials.ensure())  # built once; the key says which CVODE the FMUs link
     key = (compiled_cache_key(model, frontend.source_key(model, library_file), options, cvode)

@@ -117,7 +117,7 @@ class _ModelExchange:
     description = "compiled FMI 3.0 FMU, its Model Exchange interface in the harness's Python CVode loop"
 
     def prepare(self, model: ModelSpec, options: Options) -> Build:
-        info = build_fmu(model.name, library_file=model.library_file, modifiers=_modifiers(options))
+        info = build_fmu(model, modifiers=_modifiers(options))
         return Build(self.name, model, info.fmu, info.cached, info.seconds, info.states, info.event_indicators,
                      info.nonlinear_blocks)
 
@@ -132,7 +132,7 @@ class _CoSimulation:
     description = "compiled FMU (FMI 3.0 or 2.0 Co-Simulation), CVODE inside, C output loop"
 
     def prepare(self, model: ModelSpec, options: Options) -> Build:
-        compiled = build_compiled(model.name, library_file=model.library_file, modifiers=_modifiers(options))
+        compiled = build_compiled(model, modifiers=_modifiers(options))
         counts = compiled.counts
         return Build(self.name, model, compiled.fmu(options.fmi_version), compiled.cached, compiled.seconds,
                      int(counts.get("states", -1)), int(counts.get("event_indicators", -1)),
