@@ -20,8 +20,8 @@ import simulations
 from test_exporter_constructs import CASES, PACKAGE  # the construct models and their closed forms
 
 from harness.checks import oracles
-from harness.compiler import build_compiled
-from harness.compiler.compiled import VERSIONS
+from harness.compiler import build_compiled, sundials
+from harness.compiler.compiled import RUNTIME_SOURCES, VERSIONS, runtime_objects
 from harness.errors import SimulationError
 from harness.modelica import library
 from harness.routes.co_simulation import simulate_cs
@@ -282,3 +282,15 @@ def test_the_nominal_attribute_scales_the_absolute_tolerance(route: str, write_m
     assert errors["Small.DecayWithoutNominal"] > 10 * errors["Small.Decay"]
     md = fmpy.read_model_description(str(build_compiled("Small.Decay", library_file=path).fmu("3.0")))
     assert float({v.name: v.nominal for v in md.modelVariables}["x"]) == 1e-6
+
+
+def test_the_runtime_is_compiled_once_for_every_model(tmp_path: Path) -> None:
+    """The C runtime holds nothing of a model: its objects are compiled at the first build and shared."""
+    sun = sundials.ensure()
+    first = runtime_objects(sun, tmp_path)
+    stamps = {name: path.stat().st_mtime_ns for name, path in first.items()}
+    again = runtime_objects(sun, tmp_path)
+    assert again == first and {name: path.stat().st_mtime_ns for name, path in again.items()} == stamps
+    assert set(first) == set(RUNTIME_SOURCES) and all(path.stat().st_size > 0 for path in first.values())
+    first["ow_core"].unlink()  # a missing object is compiled anew, not taken for built
+    assert runtime_objects(sun, tmp_path)["ow_core"].is_file()

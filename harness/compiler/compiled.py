@@ -16,6 +16,8 @@ from __future__ import annotations
 import datetime
 import hashlib
 import json
+import os
+import shutil
 import subprocess
 import tempfile
 import time
@@ -30,7 +32,7 @@ import fmpy
 
 from harness import __version__, locks
 from harness.compiler import sundials
-from harness.compiler.cache import RESOURCE, ExportOptions, cache_key, model_identifier
+from harness.compiler.cache import DEFAULT_CACHE, RESOURCE, ExportOptions, cache_key, model_identifier
 from harness.compiler.causalize import causalize
 from harness.compiler.codegen import ModelCode, Variable, generate
 from harness.compiler.dae import translate
@@ -49,6 +51,9 @@ _PLATFORM_DIR = {"2.0": "linux64", "3.0": "x86_64-linux"}
 MODEL_CFLAGS = ["-fPIC", "-fvisibility=hidden", "-DCASADI_SYMBOL_EXPORT=", "-w"]
 SMALL_SOURCE = 600_000
 RUNTIME_CFLAGS = ["-O2", "-fPIC", "-fvisibility=hidden", "-std=c99", "-Wall", "-Wextra", "-Wno-unused-parameter"]
+RUNTIME_SOURCES = ("ow_core", "ow_sparse", "ow_kernels", "ow_fmi2", "ow_fmi3")
+# The runtime's objects, compiled once for every FMU (they hold nothing of a model: build/runtime/<key>/).
+RUNTIME_OBJECTS = DEFAULT_CACHE.parent / "runtime"
 
 
 @dataclass
@@ -119,20 +124,47 @@ def _run(cmd: list[str], cwd: Path) -> str:
     return proc.stdout + proc.stderr
 
 
+def _includes(sun: sundials.Sundials) -> list[str]:
+    return ["-I", str(RUNTIME), "-I", str(sun.include), "-I", str(Path(fmpy.__file__).parent / "c-code")]
+
+
+def runtime_objects(sun: sundials.Sundials, folder: Path = RUNTIME_OBJECTS) -> dict[str, Path]:
+    """The runtime's object files (``ow_core.o``, ...), compiled at the first build and shared by every later one.
+
+    Their key: the runtime's sources (:func:`runtime_hash`), the compiler flags, the CVODE and fmpy's FMI
+    headers they are compiled against.
+    """
+    text = "\n".join([runtime_hash(), str(sun.include), str(sun.cvode_library), fmpy.__version__, *RUNTIME_CFLAGS])
+    built = folder / hashlib.sha256(text.encode()).hexdigest()[:16]
+    objects = {src: built / f"{src}.o" for src in RUNTIME_SOURCES}
+    with locks.exclusive(built):
+        if not all(p.is_file() for p in objects.values()):
+            work = locks.private_temporary(built)
+            shutil.rmtree(work, ignore_errors=True)
+            work.mkdir(parents=True)
+            for src in RUNTIME_SOURCES:
+                _run(["gcc", *RUNTIME_CFLAGS, *_includes(sun), "-c", str(RUNTIME / f"{src}.c"), "-o", f"{src}.o"],
+                     work)
+            built.mkdir(parents=True, exist_ok=True)
+            for src in RUNTIME_SOURCES:
+                os.replace(work / f"{src}.o", objects[src])
+            shutil.rmtree(work, ignore_errors=True)
+    return objects
+
+
 def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) -> dict[str, Path]:
-    fmi_headers = Path(fmpy.__file__).parent / "c-code"
     (work / "model.c").write_text(code.c_source, encoding="utf-8")
     (work / "jac.c").write_text(code.jac_source, encoding="utf-8")
-    includes = ["-I", str(RUNTIME), "-I", str(sun.include), "-I", str(fmi_headers)]
+    includes = _includes(sun)
     try:
-        # The generated Jacobian and the rest of the model (the long parts) side by side, then the runtime.
+        # The generated Jacobian and the rest of the model (the long parts) side by side; the runtime is
+        # compiled once for all models.
         sizes = {"jac": len(code.jac_source), "model": len(code.c_source)}
         jobs = [subprocess.Popen(["gcc", "-O2" if sizes[unit] < SMALL_SOURCE else "-O1", *MODEL_CFLAGS, *includes,
                                   "-c", f"{unit}.c", "-o", f"{unit}.o"], cwd=work,
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
                 for unit in ("jac", "model")]
-        for src in ("ow_core", "ow_sparse", "ow_kernels", "ow_fmi2", "ow_fmi3"):
-            _run(["gcc", *RUNTIME_CFLAGS, *includes, "-c", str(RUNTIME / f"{src}.c"), "-o", f"{src}.o"], work)
+        runtime = runtime_objects(sun)
         for unit, job in zip(("jac", "model"), jobs, strict=False):
             output, _ = job.communicate()
             if job.returncode != 0:
@@ -144,8 +176,9 @@ def _compile(model: str, code: ModelCode, work: Path, sun: sundials.Sundials) ->
             # --exclude-libs keeps CVODE's symbols out of the dynamic table, so they cannot clash
             # with another SUNDIALS in the importing process (fmpy loads its own); -z defs makes
             # a missing symbol a link error instead of a load-time failure.
-            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o", "ow_core.o", "ow_sparse.o", "ow_kernels.o",
-                  f"ow_fmi{version[0]}.o", str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic",
+            _run(["gcc", "-shared", "-o", str(so), "model.o", "jac.o",
+                  *[str(runtime[src]) for src in ("ow_core", "ow_sparse", "ow_kernels", f"ow_fmi{version[0]}")],
+                  str(sun.cvode_library), "-lm", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic",
                   "-Wl,-z,defs", "-static-libgcc"], work)
             binaries[version] = so
     except RuntimeError as error:
