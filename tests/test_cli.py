@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from harness import cli
+from harness.checks import oracles
 from harness.compiler import build_compiled
 from harness.result import Result
 
@@ -73,3 +74,17 @@ def test_a_usage_error_exits_2_naming_it(capsys: pytest.CaptureFixture[str], arg
                                           message: str) -> None:
     assert cli.main(argv) == 2
     assert message in capsys.readouterr().err
+
+
+def test_the_readmes_python_example_runs_as_printed(capsys: pytest.CaptureFixture[str]) -> None:
+    """The README's route interface from Python: the ball it simulates lands where the closed form says."""
+    text = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+    code = text.split("The same from Python:", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+    namespace: dict[str, object] = {}
+    exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102 - our own README's example
+    result = namespace["result"]
+    assert isinstance(result, Result) and result.time[-1] == pytest.approx(2.0)
+    exact = oracles.evaluate("OmniWheels.Verification.BouncingBall", result.time, c=2e5)
+    np.testing.assert_allclose(result["h"], exact["h"], atol=1e-3)
+    printed = capsys.readouterr().out.split()
+    assert float(printed[0]) == pytest.approx(float(result["h"][-1])) and float(printed[1]) > 0
