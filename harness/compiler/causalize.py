@@ -241,8 +241,9 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
     dropped: set[str] = set()
     keep_eqs: list[ca.MX] = []
     keep_origin: list[str] = []
-    for eq, origin in zip(flat.equations, flat.equation_origin, strict=False):
-        if unknown_syms and ca.depends_on(eq, unknown_vec):
+    with_unknowns = _depend_on(flat.equations, unknown_vec)
+    for eq, origin, has_unknowns in zip(flat.equations, flat.equation_origin, with_unknowns, strict=False):
+        if has_unknowns:
             keep_eqs.append(eq)
             keep_origin.append(origin)
             continue
@@ -290,6 +291,16 @@ def eliminate_alias_states(flat: FlatModel, earlier: dict[str, ca.MX] | None = N
     return {str(sym): val for sym, val in zip(syms[0::2], vals[0::2], strict=False)}
 
 
+def _depend_on(exprs: list[ca.MX], arg: ca.MX) -> list[bool]:
+    """``ca.depends_on(e, arg)`` for each scalar ``e``, from one sparsity sweep instead of one sweep each."""
+    if not exprs or arg.numel() == 0:
+        return [False] * len(exprs)
+    if any(e.numel() != 1 for e in exprs):
+        return [bool(ca.depends_on(e, arg)) for e in exprs]
+    hit = set(ca.jacobian_sparsity(ca.vertcat(*exprs), arg).row())
+    return [k in hit for k in range(len(exprs))]
+
+
 def _unknown_vector(flat: FlatModel) -> ca.MX:
     syms = [flat.derivatives[n] for n in flat.derivatives] + [s.symbol for s in flat.of_role("algebraic")]
     return ca.vertcat(*syms) if syms else ca.MX()
@@ -297,7 +308,7 @@ def _unknown_vector(flat: FlatModel) -> ca.MX:
 
 def _has_constraint(flat: FlatModel) -> bool:
     unknowns = _unknown_vector(flat)
-    return any(not ca.depends_on(eq, unknowns) for eq in flat.equations) if unknowns.numel() else bool(flat.equations)
+    return not all(_depend_on(flat.equations, unknowns))
 
 
 def substitute_explicit_derivatives(flat: FlatModel) -> None:
