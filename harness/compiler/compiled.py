@@ -215,8 +215,9 @@ def _number(v: float) -> str:
 _DISCRETE = ("local", "discrete", None)  # discrete variables and the event update's memory
 
 
-def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
-    causality, variability, initial = {
+def _roles(v: Variable) -> tuple[str, str, str | None]:
+    """(causality, variability, initial) of a variable, as both FMI versions name them."""
+    return {
         "discrete": _DISCRETE, "internal": _DISCRETE,
         "time": ("independent", "continuous", None),
         "parameter": ("parameter", "fixed", "exact"),
@@ -226,6 +227,10 @@ def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
         "output": ("output", "continuous", None),
         "input": ("input", "continuous" if v.type == "Real" else "discrete", None),
     }.get(v.kind, ("local", "continuous", None))
+
+
+def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
+    causality, variability, initial = _roles(v)
     head = f"<ScalarVariable{_attr('name', v.name)}{_attr('valueReference', v.vr)}"
     if v.description:
         head += _attr("description", v.description)
@@ -250,16 +255,7 @@ def _variable_fmi2(v: Variable, index_of: dict[int, int]) -> str:
 
 
 def _variable_fmi3(v: Variable) -> str:
-    causality, variability, initial = {
-        "discrete": _DISCRETE, "internal": _DISCRETE,
-        "time": ("independent", "continuous", None),
-        "parameter": ("parameter", "fixed", "exact"),
-        "solver": ("parameter", "fixed", "exact"),
-        "state": ("local", "continuous", "exact"),
-        "calculated": ("calculatedParameter", "fixed", None),
-        "output": ("output", "continuous", None),
-        "input": ("input", "continuous" if v.type == "Real" else "discrete", None),
-    }.get(v.kind, ("local", "continuous", None))
+    causality, variability, initial = _roles(v)
     tag = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}[v.type]
     text = f"<{tag}{_attr('name', v.name)}{_attr('valueReference', v.vr)}"
     if v.description:
