@@ -163,10 +163,26 @@ def test_the_table_puts_mujoco_beside_our_cs_run_as_a_ratio() -> None:
                      "0.710 % / 0.750 deg", "20.0 (2 ms)", "2.00"]
 
 
+def test_step_density_finds_the_bounces_and_counts_every_step_once() -> None:
+    """The bouncing ball's events from its closed form: touch-down after a fall of sqrt(2*h0/g), lift-off half a
+    period pi*sqrt(m/c) later, and (elastic) a flight of 2*sqrt(2*h0/g) to the next touch-down."""
+    entry = bench.step_density("OmniWheels.Verification.BouncingBall", None)
+    fall, contact = math.sqrt(2 * 1.0 / 9.81), math.pi * math.sqrt(1.0 / 1e5)
+    touch_downs = [fall + k * (2 * fall + contact) for k in range(5)]
+    expected = sum(1 for t in touch_downs for e in (t, t + contact) if e < 2.5)
+    assert expected == 6 and entry["events"] == expected
+    between = entry["steps_per_second_between"] * entry["seconds_between"]
+    assert entry["steps_after_events"] + between == pytest.approx(entry["steps"], rel=1e-12)
+    assert entry["steps_after_events"] > 0 and between > 0
+    assert 0 < entry["seconds_between"] < 2.5 - 3 * bench.AFTER_EVENT  # three windows of 50 ms at least
+
+
 def test_the_profile_splits_one_run_into_parts_that_add_up() -> None:
     entry = bench.profile("OmniWheels.Examples.MecanumStraight", 1, 1.0)
     parts = entry["parts"]
     assert all(v >= 0 for v in parts.values())
     assert sum(parts.values()) == pytest.approx(entry["total_seconds"], rel=1e-9)
-    assert parts["model code (right-hand sides, event indicators)"] > 0
+    for clock, label in bench.PROFILE_CLOCKS.items():  # every clock of the runtime has its part
+        if clock != "rootSeconds":  # (the straight run has no event indicators)
+            assert parts[label] > 0, label
     assert entry["stats"]["steps"] > 0 and entry["stats"]["rhsEvaluations"] >= entry["stats"]["steps"]

@@ -13,6 +13,8 @@ import numpy as np
 import pytest
 import simulations
 
+from harness import routes
+from harness.compiler.cache import read_resource
 from harness.modelica import library
 from harness.result import compare
 from harness.routes.model_exchange import EventLog
@@ -128,7 +130,26 @@ def test_cs_route_matches_the_me_route_over_the_first_roller_hand_overs(model: s
 def test_cs_route_reports_the_solver_counters() -> None:
     r = simulations.simulate("OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig", "cs", stop_time=0.6)
     for key in ("steps", "rhsEvaluations", "jacobianEvaluations", "rootEvaluations", "events", "newtonFailures",
-                "errorTestFailures", "restarts", "odeSeconds", "jacobianSeconds", "integration_seconds"):
+                "errorTestFailures", "restarts", "odeSeconds", "rootSeconds", "jacobianSeconds",
+                "linearSolverSeconds", "outputSeconds", "integration_seconds"):
         assert key in r.stats
     assert r.stats["events"] >= 1 and r.stats["restarts"] == r.stats["events"]
     assert 0 < r.stats["jacobianEvaluations"] < r.stats["rhsEvaluations"]
+    clocks = ("odeSeconds", "rootSeconds", "jacobianSeconds", "linearSolverSeconds", "outputSeconds")
+    assert all(r.stats[c] > 0 for c in clocks)  # a run with events, Newton iterations and outputs uses each
+    assert sum(r.stats[c] for c in clocks) <= r.stats["integration_seconds"]  # parts of the run, not more
+
+
+def test_outputs_are_evaluated_only_when_read() -> None:
+    """A run that records the states only never evaluates the other variables; the same run recording them
+    gives the same states bit for bit (the outputs are evaluated after the step, not inside it)."""
+    model = "OmniWheels.Wheels.Examples.IndividualRollerWheelOnRig"
+    states = read_resource(routes.prepare(model, "cs", routes.Options()).fmu)["states"]
+    full = simulations.simulate(model, "cs", stop_time=0.3)
+    quiet = simulations.simulate(model, "cs", stop_time=0.3, outputs=states)
+    assert full.stats["events"] >= 1  # at events too, nothing is evaluated that is not read
+    assert quiet.stats["outputEvaluations"] == 1  # the check of the initial values only
+    assert full.stats["outputEvaluations"] == len(full.time)  # once per output point, the first one at start
+    assert quiet.stats["steps"] == full.stats["steps"]
+    for name in states:
+        np.testing.assert_array_equal(quiet[name], full[name], err_msg=name)

@@ -52,10 +52,19 @@ from harness.compiler.flat import FlatModel
 FUNCTIONS = ("ow_pre", "ow_ode", "ow_ind", "ow_jac", "ow_out", "ow_check", "ow_update", "ow_start")
 SOLVER_TOLERANCE = "solver.tolerance"
 SOLVER_MAX_STEP = "solver.maxStep"
-SOLVER_SECONDS = ("solver.odeSeconds", "solver.jacobianSeconds")
+# Where the run's time goes, in the order of the runtime's OW_CLOCK_* (ow_model.h), with each one's description.
+SOLVER_CLOCKS = {
+    "solver.odeSeconds": "CPU seconds spent in the derivatives (with the event indicators at the same point)",
+    "solver.rootSeconds": "CPU seconds spent in the event indicators where no derivative evaluation shared the point",
+    "solver.jacobianSeconds": "CPU seconds spent in the Jacobian",
+    "solver.linearSolverSeconds": "CPU seconds spent in the linear solver's factorisations and solves",
+    "solver.outputSeconds": "CPU seconds spent evaluating the outputs (when they are read)",
+}
+SOLVER_SECONDS = tuple(SOLVER_CLOCKS)
 # Integer statistics, in the order of the runtime's OW_STAT_* (ow_model.h).
 STATISTICS = ("solver.steps", "solver.rhsEvaluations", "solver.jacobianEvaluations", "solver.rootEvaluations",
-              "solver.events", "solver.newtonFailures", "solver.errorTestFailures", "solver.restarts")
+              "solver.events", "solver.newtonFailures", "solver.errorTestFailures", "solver.restarts",
+              "solver.outputEvaluations")
 NEWTON_RESIDUAL_LIMIT = 1e-6
 # FMI types of the discrete memory's kinds (enumerations are exposed as their Integer values)
 _TYPES = {"integer": "Integer", "enumeration": "Integer", "boolean": "Boolean", "terminate": "Integer",
@@ -210,9 +219,8 @@ class _Layout:
             add(f"__event_indicator_{k}", "indicator", description=f"zero crossing of {origin}"[:200])
             y.append(e)
         self.n_out = len(y)
-        self.seconds = add(SOLVER_SECONDS[0], "statistic", description="CPU seconds spent in the derivatives and "
-                           "event indicators", unit="s")
-        add(SOLVER_SECONDS[1], "statistic", description="CPU seconds spent in the Jacobian", unit="s")
+        clocks = [add(name, "statistic", description=text, unit="s") for name, text in SOLVER_CLOCKS.items()]
+        self.seconds = clocks[0]
 
 
 def _zero_crossings(flat: FlatModel, resolve: Callable[[ca.MX], ca.MX],

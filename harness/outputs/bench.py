@@ -6,7 +6,10 @@ as the route times it, without unpacking the FMU), real-time factor (model
 time / wall time), states and event indicators; for the platform examples also
 the trajectory error against the kinematic reference (eqs. 8/9; the
 finite-roller k(n) one for individual-roller Mecanum wheels), printed next to
-the time.  Then the cost of the individual-roller forklift (cs route, 10 s of
+the time.  A platform's run records what that error is computed from (the
+pose, the body speeds, the wheel signals: ``sweep.platform_signals``), as a
+user records what they look at; the FMU evaluates its other variables only
+when they are read.  Then the cost of the individual-roller forklift (cs route, 10 s of
 the zigzag) for nRollers = 3..16 (below 5 with shorter spokes, see
 :func:`sweep_modifiers`), as a plot; then MuJoCo models of the same
 forklift and kiwi platform with roller bodies (:mod:`harness.outputs.mujoco_models`,
@@ -17,9 +20,12 @@ reference; MuJoCo's step is chosen as its users would
 table of the cs route (states, steps, RHS, Jacobians, events, wall, RTF, error
 vs reference, MuJoCo's RTF and step, the ratio; ``build/bench/table.md``) and a
 profile of one run (``--profile MODEL``, default the roller forklift with
-inertia): model code and Jacobian from the runtime's counters, reading the
-outputs from a second run that records the states only, CVODE with the linear
-algebra, the root search and the outputs' evaluation as the rest.  Then the throughput of
+inertia) that records every variable: the right-hand sides, the root function,
+the Jacobian, the linear algebra and the outputs' evaluation from the runtime's
+clocks (``solver.*Seconds``), reading the outputs from a second run that records
+the states only, and CVODE's own work as the rest; with it, where the steps go:
+the share of them taken in the 50 ms after each event (the hand-overs) against
+the steps per second between (:func:`step_density`).  Then the throughput of
 :mod:`harness.outputs.sweep` (cases per second on a
 local Dask cluster of 1 and of 2 workers, ``--sweep-cases`` cases of
 MecanumStraight varying the load) and its overhead per case against a bare
@@ -42,6 +48,8 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+
+import numpy as np
 
 from harness import routes
 from harness.checks import platforms
@@ -121,6 +129,10 @@ def measure(model: str, route: str, repeat: int, options: routes.Options, stop_t
         build = routes.prepare(model, route, options)
         row.build_s = build.seconds
         row.states, row.event_indicators = build.states, build.event_indicators
+        if build.fmu is not None and platforms.is_platform_example(platforms.parameters_of(build.fmu)):
+            # a platform's run records what its row is computed from (the pose, speeds and wheel signals),
+            # as a user records what they look at; every other variable stays available on request
+            options = replace(options, outputs=platform_signals(build.fmu))
         walls, result = [], None
         for _ in range(repeat):
             wall, result = _timed(build, options)
@@ -286,9 +298,19 @@ def summary_table(rows: dict[tuple[str, str], Row], mujoco: list[dict]) -> list[
     return lines
 
 
+# The runtime's clocks (codegen.SOLVER_CLOCKS) under the names the profile prints.
+PROFILE_CLOCKS = {"odeSeconds": "model code: right-hand sides (with the event indicators at their points)",
+                  "rootSeconds": "model code: root function alone (the corrected state of each step)",
+                  "jacobianSeconds": "Jacobian",
+                  "linearSolverSeconds": "linear algebra: factorisations and solves",
+                  "outputSeconds": "outputs: evaluating every variable at each output point"}
+
+
 def profile(model: str, repeat: int, stop_time: float | None) -> dict:
-    """Where one cs-route run's time goes, from the runtime's counters (``solver.odeSeconds``,
-    ``solver.jacobianSeconds``) and a second run that records the states only (the output's share)."""
+    """Where one cs-route run's time goes: the runtime's clocks (``solver.odeSeconds``, ``solver.rootSeconds``,
+    ``solver.jacobianSeconds``, ``solver.linearSolverSeconds``, ``solver.outputSeconds``), the reading of the
+    outputs (against a run that records the states only, which evaluates no outputs), and CVODE's own work
+    (the rest: its step and error control, the Newton iteration's vector work, the root search's logic)."""
     options = routes.Options(stop_time=stop_time)
     build = routes.prepare(model, "cs", options)
     states = list((read_resource(build.fmu) or {}).get("states", []))
@@ -297,27 +319,59 @@ def profile(model: str, repeat: int, stop_time: float | None) -> dict:
     quiet = statistics.median(routes.simulate(build, "cs", replace(options, outputs=states)).stats[
         "integration_seconds"] for _ in range(max(1, repeat)))
     total = median["integration_seconds"]
-    counted = median["odeSeconds"] + median["jacobianSeconds"]
-    output = min(max(0.0, total - quiet), max(0.0, total - counted))  # timing noise kept inside the total
-    parts = {"model code (right-hand sides, event indicators)": median["odeSeconds"],
-             "Jacobian": median["jacobianSeconds"],
-             "output: reading every variable at each output point": output,
-             "CVODE, linear algebra, root search, output evaluation (rest)": max(0.0, total - counted - output)}
+    parts = {label: median.get(clock, 0.0) for clock, label in PROFILE_CLOCKS.items()}
+    counted = sum(parts.values())
+    # timing noise kept inside the total
+    reading = min(max(0.0, total - quiet - median.get("outputSeconds", 0.0)), max(0.0, total - counted))
+    parts["outputs: reading them into the result table"] = reading
+    parts["CVODE: steps, error control, Newton and root-search logic (rest)"] = max(0.0, total - counted - reading)
     return {"model": model, "total_seconds": total, "states_only_seconds": quiet, "parts": parts,
             "stats": {k: v for k, v in median.items() if not k.endswith("econds")}}
+
+
+AFTER_EVENT = 0.05  # s: the window after an event whose steps step_density counts apart
+DENSITY_GRID = 1e-3  # s: where the steps are counted (CVODE steps past these points, which cut none of its steps)
+
+
+def step_density(model: str, stop_time: float | None) -> dict:
+    """Where one cs-route run's steps go: those taken within ``AFTER_EVENT`` after an event (a roller hand-over,
+    whose load step the chassis answers with a transient the solver resolves) against the steps per second
+    between, from the solver's step and event counters read every ``DENSITY_GRID`` (the maximum step stays the
+    experiment's interval, so the run takes the steps of the measured one)."""
+    _, _, interval, _ = frontend.resolve(model).window("cs", stop_time=stop_time)
+    options = routes.Options(stop_time=stop_time, interval=DENSITY_GRID, max_step=interval,
+                             outputs=["solver.steps", "solver.events"])
+    result = routes.simulate(model, "cs", options)
+    t, steps, events = result.time, result["solver.steps"], result["solver.events"]
+    fired = t[1:][np.diff(events) > 0]
+    new_steps = np.diff(steps)
+    last = np.searchsorted(fired, t[1:], side="left") - 1  # the last event before each grid interval's end
+    since = np.where(last >= 0, t[1:] - fired[np.maximum(last, 0)], np.inf)
+    after = since <= AFTER_EVENT
+    quiet_time = float(np.sum(np.diff(t)[~after]))
+    return {"model": model, "steps": float(steps[-1]), "events": len(fired),
+            "steps_after_events": float(new_steps[after].sum()),
+            "steps_per_event": float(new_steps[after].sum()) / max(1, len(fired)),
+            "seconds_between": quiet_time,
+            "steps_per_second_between": float(new_steps[~after].sum()) / quiet_time if quiet_time else math.nan}
+
+
+def print_step_density(entry: dict) -> None:
+    share = entry["steps_after_events"] / entry["steps"] if entry["steps"] else 0.0
+    print(f"  steps: {100 * share:.0f} % of the {entry['steps']:.0f} within {1e3 * AFTER_EVENT:.0f} ms after one "
+          f"of the {entry['events']} events ({entry['steps_per_event']:.0f} per event); between them "
+          f"{entry['steps_per_second_between']:.0f} steps per second of model time")
 
 
 def print_profile(entry: dict) -> None:
     st = entry["stats"]
     print(f"profile of one run: {entry['model'].rsplit('.', 1)[-1]}, cs route, integration "
           f"{entry['total_seconds']:.4f} s ({st.get('steps', 0):.0f} steps, {st.get('rhsEvaluations', 0):.0f} RHS, "
-          f"{st.get('rootEvaluations', 0):.0f} root evaluations, {st.get('jacobianEvaluations', 0):.0f} Jacobians)")
+          f"{st.get('rootEvaluations', 0):.0f} root evaluations, {st.get('jacobianEvaluations', 0):.0f} Jacobians, "
+          f"{st.get('events', 0):.0f} events); recording the states only: {entry['states_only_seconds']:.4f} s")
     for part, seconds in entry["parts"].items():
         share = seconds / entry["total_seconds"] if entry["total_seconds"] else 0.0
-        print(f"  {part:62s} {seconds:9.4f} s {100 * share:5.1f} %")
-    print("  (the root function's model calls are in the model code; CVODE's own work, the linear algebra, the "
-          "root search and the evaluation of the outputs with their NaN check at the end of every doStep, which a "
-          "run recording the states only does as well, have no counters of their own in the runtime)")
+        print(f"  {part:72s} {seconds:9.4f} s {100 * share:5.1f} %")
 
 
 def _fmt(v: float | None, spec: str) -> str:
@@ -423,8 +477,11 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / ("table-smoke.md" if args.smoke else "table.md")).write_text("\n".join(table) + "\n")
     profiled = SMOKE_MODEL if args.smoke else args.profile
     if profiled and "cs" in chosen:
-        report["profile"] = profile(profiled, repeat, MANOEUVRE if "Zigzag" in profiled and not args.smoke else None)
+        stop = MANOEUVRE if "Zigzag" in profiled and not args.smoke else None
+        report["profile"] = profile(profiled, repeat, stop)
         print_profile(report["profile"])
+        report["steps"] = step_density(profiled, stop)
+        print_step_density(report["steps"])
     path = args.out / ("bench-smoke.json" if args.smoke else "bench.json")
     path.write_text(json.dumps(report, indent=1))
     print(f"results: {path}")

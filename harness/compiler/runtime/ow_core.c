@@ -88,7 +88,7 @@ static void defaults(ow_instance* inst) {
     memset(inst->set_by_user, 0, (size_t)M.n_real);
     memset(inst->warned, 0, (size_t)(M.n_assertions ? M.n_assertions : 1));
     memset(inst->stats, 0, sizeof inst->stats);
-    inst->seconds_ode = inst->seconds_jac = 0.0;
+    memset(inst->seconds, 0, sizeof inst->seconds);
     inst->t = M.start_time;
     inst->start_time = M.start_time;
     inst->stop_time = M.stop_time;
@@ -242,7 +242,7 @@ static int evaluate_ode(ow_instance* inst, double t, const double* x) {
     inst->res[0] = inst->xdot;
     inst->res[1] = inst->z;
     int flag = ow_ode(inst->arg, inst->res, inst->iw, inst->w, 0);
-    inst->seconds_ode += now_seconds() - t0;
+    inst->seconds[OW_CLOCK_RHS] += now_seconds() - t0;
     inst->stats[OW_STAT_RHS]++;
     if (nx) memcpy(inst->cache_x, x, sizeof(double) * nx);
     inst->cache_t = t;
@@ -256,9 +256,10 @@ static void evaluate_outputs(ow_instance* inst) {
     inst->arg[1] = states(inst);
     inst->arg[2] = inst->q;
     inst->res[0] = inst->v + M.out_offset;
+    double t0 = now_seconds();
     ow_out(inst->arg, inst->res, inst->iw, inst->w, 0);
-    inst->v[M.vr_seconds] = inst->seconds_ode;
-    inst->v[M.vr_seconds + 1] = inst->seconds_jac;
+    inst->seconds[OW_CLOCK_OUTPUTS] += now_seconds() - t0;
+    inst->stats[OW_STAT_OUTPUTS]++;
     inst->out_valid = 1;
 }
 
@@ -364,19 +365,28 @@ static ow_status check_point(ow_instance* inst) {
 
 /* --------------------------------------------------------------- set / get */
 
+static int is_clock(unsigned int vr) { return (int)vr >= M.vr_seconds && (int)vr < M.vr_seconds + OW_N_CLOCKS; }
+
 ow_status ow_get_real(ow_instance* inst, const unsigned int vr[], size_t n, double values[]) {
     int need_outputs = 0;
     for (size_t i = 0; i < n; i++) {
         if (vr[i] >= (unsigned)M.n_real) return ow_fail(inst, "%s: no Float64 variable with value reference %u",
                                                          M.model_name, vr[i]);
-        if ((int)vr[i] >= M.out_offset || (int)vr[i] == M.vr_seconds || (int)vr[i] == M.vr_seconds + 1)
-            need_outputs = 1;
+        if ((int)vr[i] >= M.out_offset && !is_clock(vr[i])) need_outputs = 1;
     }
-    if (need_outputs) {
+    if (need_outputs && !inst->out_valid) {
         if (inst->mode == OW_INSTANTIATED || inst->mode == OW_INITIALIZATION) evaluate_parameters(inst);
-        evaluate_outputs(inst);
+        /* Co-Simulation evaluates the outputs when they are first read after a step, not in the step
+         * itself (an importer that reads a few states pays nothing for them), and checks them then. */
+        if (inst->co_simulation && inst->mode == OW_STEP) {
+            ow_status s = check_finite(inst, 1);
+            if (s != OW_OK) return s;
+        } else {
+            evaluate_outputs(inst);
+        }
     }
-    for (size_t i = 0; i < n; i++) values[i] = vr[i] == 0 ? inst->t : inst->v[vr[i]];
+    for (size_t i = 0; i < n; i++)
+        values[i] = vr[i] == 0 ? inst->t : is_clock(vr[i]) ? inst->seconds[vr[i] - (unsigned)M.vr_seconds] : inst->v[vr[i]];
     return OW_OK;
 }
 
@@ -748,7 +758,7 @@ static int roots(realtype t, N_Vector y, realtype* g, void* data) {
     inst->arg[2] = inst->q;
     inst->res[0] = g;
     int flag = ow_ind(inst->arg, inst->res, inst->iw, inst->w, 0);
-    inst->seconds_ode += now_seconds() - t0;
+    inst->seconds[OW_CLOCK_ROOTS] += now_seconds() - t0;
     return flag ? -1 : 0;
 }
 
@@ -762,7 +772,7 @@ static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data
     inst->arg[2] = inst->q;
     inst->res[0] = inst->jac_nz;
     int flag = ow_jac(inst->arg, inst->res, inst->iw, inst->w, 0);
-    inst->seconds_jac += now_seconds() - t0;
+    inst->seconds[OW_CLOCK_JACOBIAN] += now_seconds() - t0;
     inst->stats[OW_STAT_JACOBIANS]++;
     if (flag) return -1;
     const ow_int* sp = ow_jac_sparsity_out(0);
@@ -792,6 +802,46 @@ static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data
         }
     }
     return finite_all(inst->jac_nz, jac_nnz()) ? 0 : 1;
+}
+
+/* The linear solver's set-ups and solves, timed (OW_CLOCK_LINEAR_SOLVER): its ops table, which SUNDIALS
+ * allocates per solver and frees with free(), is replaced by a larger one that keeps the solver's own
+ * set-up and solve and the clock they add to. */
+typedef struct {
+    struct _generic_SUNLinearSolver_Ops ops;  /* first: S->ops points here */
+    int (*setup)(SUNLinearSolver, SUNMatrix);
+    int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, realtype);
+    double* seconds;
+} timed_ops;
+
+static int timed_setup(SUNLinearSolver S, SUNMatrix A) {
+    timed_ops* t = (timed_ops*)S->ops;
+    double t0 = now_seconds();
+    int flag = t->setup(S, A);
+    *t->seconds += now_seconds() - t0;
+    return flag;
+}
+
+static int timed_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
+    timed_ops* t = (timed_ops*)S->ops;
+    double t0 = now_seconds();
+    int flag = t->solve(S, A, x, b, tol);
+    *t->seconds += now_seconds() - t0;
+    return flag;
+}
+
+static int time_linear_solver(SUNLinearSolver S, double* seconds) {
+    timed_ops* t = malloc(sizeof *t);
+    if (!t) return -1;
+    t->ops = *S->ops;
+    t->setup = S->ops->setup;
+    t->solve = S->ops->solve;
+    t->seconds = seconds;
+    if (t->setup) t->ops.setup = timed_setup;
+    t->ops.solve = timed_solve;
+    free(S->ops);
+    S->ops = &t->ops;
+    return 0;
 }
 
 static void solver_error(int code, const char* module, const char* function, char* msg, void* data) {
@@ -912,7 +962,10 @@ static ow_status start_solver(ow_instance* inst) {
             inst->linsol = SUNLinSol_Dense((N_Vector)inst->y, (SUNMatrix)inst->matrix, ctx);
             if (inst->matrix && inst->linsol) ow_use_dense_kernels((SUNLinearSolver)inst->linsol, (SUNMatrix)inst->matrix);
         }
-        flag = (inst->matrix && inst->linsol) ? CVodeSetLinearSolver(inst->cvode, inst->linsol, inst->matrix) : -1;
+        if (inst->linsol && time_linear_solver((SUNLinearSolver)inst->linsol, &inst->seconds[OW_CLOCK_LINEAR_SOLVER]))
+            flag = -1;
+        else
+            flag = (inst->matrix && inst->linsol) ? CVodeSetLinearSolver(inst->cvode, inst->linsol, inst->matrix) : -1;
     }
     if (flag >= 0 && M.n_states) flag = CVodeSetJacFn(inst->cvode, jacobian);
     if (flag >= 0 && isfinite(inst->v[M.vr_max_step])) flag = CVodeSetMaxStep(inst->cvode, inst->v[M.vr_max_step]);
@@ -998,8 +1051,7 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
             int jumped = 0;
             s = event_iteration(inst, 0, &jumped);
             if (s != OW_OK) return s;
-            s = check_point(inst);
-            if (s == OW_OK) s = check_finite(inst, 1);
+            s = check_point(inst);  /* the outputs are evaluated and checked when they are read */
             if (s != OW_OK) return s;
             if (inst->terminated) return OW_OK;  /* ends at this event, inst->t */
             s = restart_solver(inst);
@@ -1010,8 +1062,7 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
     }
     inst->t = t_end;
     inst->out_valid = 0;
-    ow_status s = check_point(inst);
-    if (s == OW_OK) s = check_finite(inst, 1);
+    ow_status s = check_point(inst);  /* the states' finiteness; the outputs' is checked when they are read */
     if (s == OW_OK && inst->stop_time_defined && t_end >= inst->stop_time - 1e-12 * fmax(1.0, fabs(inst->stop_time)))
         s = ow_check_end(inst);
     return s;
@@ -1035,7 +1086,7 @@ typedef struct {
 } ow_state_header;
 
 typedef struct {
-    double t, next_event_time, seconds_ode, seconds_jac, start_time, stop_time, tolerance, next_step;
+    double t, next_event_time, seconds[OW_N_CLOCKS], start_time, stop_time, tolerance, next_step;
     int mode, init_pending, terminated, end_checked, inputs_changed, stop_time_defined, solver_running;
     long long stats[OW_N_STATS];
 } ow_state_scalars;
@@ -1080,8 +1131,7 @@ ow_status ow_get_state(ow_instance* inst, unsigned char* out) {
     }
     s.t = inst->t;
     s.next_event_time = inst->next_event_time;
-    s.seconds_ode = inst->seconds_ode;
-    s.seconds_jac = inst->seconds_jac;
+    memcpy(s.seconds, inst->seconds, sizeof s.seconds);
     s.start_time = inst->start_time;
     s.stop_time = inst->stop_time;
     s.tolerance = inst->tolerance;
@@ -1132,8 +1182,7 @@ ow_status ow_set_state(ow_instance* inst, const unsigned char* bytes) {
     if (M.n_event_indicators) memcpy(inst->z_sides, p, (size_t)M.n_event_indicators);
     inst->t = s.t;
     inst->next_event_time = s.next_event_time;
-    inst->seconds_ode = s.seconds_ode;
-    inst->seconds_jac = s.seconds_jac;
+    memcpy(inst->seconds, s.seconds, sizeof s.seconds);
     inst->start_time = s.start_time;
     inst->stop_time = s.stop_time;
     inst->tolerance = s.tolerance;

@@ -50,7 +50,7 @@ typedef struct ow_instance {
     int cache_valid;           /* xdot and z belong to (cache_t, cache_x) */
     int out_valid;             /* v[out_offset...] belong to the current t and states */
     long long stats[OW_N_STATS];
-    double seconds_ode, seconds_jac;
+    double seconds[OW_N_CLOCKS];  /* OW_CLOCK_* */
 
     double start_time, stop_time;
     int stop_time_defined;

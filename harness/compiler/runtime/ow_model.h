@@ -61,7 +61,7 @@ typedef struct {
     int n_inputs;
     int vr_tolerance;             /* solver settings, settable like parameters */
     int vr_max_step;
-    int vr_seconds;               /* two Float64 outputs: seconds spent in ow_ode and in ow_jac */
+    int vr_seconds;               /* OW_N_CLOCKS Float64 outputs: the seconds of each OW_CLOCK_* */
     int state_offset;             /* vr of the first state */
     int n_states;
     int out_offset;               /* vr of y[0], y from ow_out */
@@ -94,7 +94,12 @@ extern const ow_model_info OW_MODEL;
 /* Integer statistics of the solver, vr n_real + k. */
 enum {
     OW_STAT_STEPS, OW_STAT_RHS, OW_STAT_JACOBIANS, OW_STAT_ROOT_EVALS, OW_STAT_EVENTS,
-    OW_STAT_NEWTON_FAILURES, OW_STAT_ERROR_TEST_FAILURES, OW_STAT_RESTARTS, OW_N_STATS
+    OW_STAT_NEWTON_FAILURES, OW_STAT_ERROR_TEST_FAILURES, OW_STAT_RESTARTS, OW_STAT_OUTPUTS, OW_N_STATS
 };
+
+/* Where a run's time goes, Float64 statistics vr_seconds + k: the right-hand sides (ow_ode), the
+ * root function (ow_ind where no right-hand side has seen the point), the Jacobian (ow_jac), the
+ * linear solver's set-ups and solves, and the outputs (ow_out); CVODE's own work is the rest. */
+enum { OW_CLOCK_RHS, OW_CLOCK_ROOTS, OW_CLOCK_JACOBIAN, OW_CLOCK_LINEAR_SOLVER, OW_CLOCK_OUTPUTS, OW_N_CLOCKS };
 
 #endif
