@@ -13,8 +13,10 @@ and unknown names are clear errors with exit code 1.
 
 from __future__ import annotations
 
+import filecmp
 import math
 import os
+import uuid
 from collections.abc import Callable
 from pathlib import Path
 
@@ -196,6 +198,39 @@ def test_build_takes_the_library_and_caches_on_its_sources(tmp_path: Path, capsy
     (library / "Decay.mo").write_text(PACKAGE["Decay.mo"], encoding="utf-8")
     again, out = build()
     assert again == first and out.count("(cached)") == 2
+
+
+def test_an_edit_elsewhere_in_the_library_finds_the_built_fmus(tmp_path: Path,
+                                                               capsys: pytest.CaptureFixture) -> None:
+    """Decay uses nothing of WheelRamp: an edit there changes the library's sources, not Decay's flattened
+    model, so Decay's FMUs are found again (the same files under the new sources' key, no build); an edit of
+    Decay itself, or one that moves the lines its messages cite, builds anew."""
+    library = tmp_path / "MyBots"
+    library.mkdir()
+    # a time constant of this run's own, so that no earlier run's FMUs are in the cache
+    source = PACKAGE["Decay.mo"].replace("tau = 0.5", f"tau = 0.5{uuid.uuid4().int % 10**9:09d}")
+    for name, text in (PACKAGE | {"Decay.mo": source}).items():
+        (library / name).write_text(text, encoding="utf-8")
+
+    def build() -> tuple[list[str], str]:
+        assert cli.main(["build", "MyBots.Decay", "--library", str(library)]) == 0
+        out = capsys.readouterr().out
+        return [word for word in out.split() if word.endswith(".fmu")], out
+
+    first, out = build()
+    assert "(cached)" not in out
+    ramp = library / "WheelRamp.mo"
+    ramp.write_text(ramp.read_text(encoding="utf-8").replace("w0 = 5", "w0 = 6"), encoding="utf-8")
+    found, out = build()
+    assert not set(found) & set(first) and out.count("(cached)") == 2
+    assert all(filecmp.cmp(a, b, shallow=False) for a, b in zip(first, found, strict=True))
+    decay = library / "Decay.mo"
+    decay.write_text(source.replace("within MyBots;\n", "within MyBots;\n\n"), encoding="utf-8")
+    moved, out = build()
+    assert "(cached)" not in out  # the model's lines moved: its messages would cite the old ones
+    decay.write_text(source.replace("tau = 0.5", "tau = 0.4"), encoding="utf-8")
+    changed, out = build()
+    assert "(cached)" not in out and not set(changed) & set(first)
 
 
 # --------------------------------------------------- a robot of the user's own, on the new parts

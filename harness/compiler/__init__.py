@@ -6,20 +6,24 @@ and Co-Simulation and CVODE inside (:mod:`harness.compiler.compiled`): the
 ``fmu`` route the Model Exchange interface of the FMI 3.0 one under the
 harness's own CVode loop (:mod:`harness.routes.model_exchange`), which ``build_fmu``
 returns.  One artefact serves every route and every importer; both are cached
-while neither the library sources, the options nor the tools changed.
+while neither the library sources, the options nor the tools changed, and
+found again after an edit of the sources that leaves the flattened model as it
+was (:func:`harness.compiler.cache.dae_hash`).
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import os
 import re
+import shutil
 import time
 from pathlib import Path
 
 from harness import locks
 from harness.compiler import frontend, sundials
-from harness.compiler.cache import DEFAULT_CACHE, BuildInfo, ExportOptions, read_resource
+from harness.compiler.cache import DEFAULT_CACHE, BuildInfo, ExportOptions, dae_hash, read_resource
 from harness.compiler.compiled import (
     CompiledInfo,
     compiled_cache_key,
@@ -33,6 +37,7 @@ __all__ = ["build_fmu", "build_compiled", "CompiledInfo", "BuildInfo", "ExportOp
            "DEFAULT_CACHE", "Modifiers"]
 
 Modifiers = frontend.Modifiers
+FLAT_CACHE = "by-flat-model"  # the FMUs again (hard links), under their flattened model's key (cache.dae_hash)
 
 
 def _modifier_tag(modifiers: Modifiers | None) -> str:
@@ -91,14 +96,39 @@ def build_compiled(
     cvode = cvode_tag(sundials.ensure())  # built once; the key says which CVODE the FMUs link
     key = (compiled_cache_key(model, frontend.source_key(model, library_file), options, cvode)
            + _modifier_tag(modifiers))
-    out = paths_for(cache_dir or DEFAULT_CACHE, file_stem(model), key)
+    cache = cache_dir or DEFAULT_CACHE
+    out = paths_for(cache, file_stem(model), key)
     with locks.exclusive(out["3.0"]):
         if all(p.exists() for p in out.values()) and not force:
             counts = read_counts(out["3.0"])
             return CompiledInfo(out, True, counts.get("build_seconds", time.perf_counter() - t0), counts)
-        return export_compiled(model, frontend.dae(model, library_file=library_file, modifiers=modifiers), out,
-                               options, modifiers=modifiers,
-                               description=frontend.class_description(model, library_file=library_file))
+        dae = frontend.dae(model, library_file=library_file, modifiers=modifiers)
+        description = frontend.class_description(model, library_file=library_file)
+        # The sources changed (or were never built): the same flattened model may have been built before.
+        flat = paths_for(cache / FLAT_CACHE, file_stem(model),
+                         compiled_cache_key(model, dae_hash(dae) + description, options, cvode)
+                         + _modifier_tag(modifiers))
+        with locks.exclusive(flat["3.0"]):
+            if all(p.exists() for p in flat.values()) and not force:
+                for version, path in flat.items():
+                    _share(path, out[version])
+                return CompiledInfo(out, True, time.perf_counter() - t0, read_counts(out["3.0"]))
+            info = export_compiled(model, dae, out, options, modifiers=modifiers, description=description)
+            for version, path in out.items():
+                _share(path, flat[version])
+            return info
+
+
+def _share(source: Path, target: Path) -> None:
+    """``target`` as a hard link to ``source`` (a copy where the file system has none), replaced atomically."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = locks.private_temporary(target)
+    tmp.unlink(missing_ok=True)
+    try:
+        os.link(source, tmp)
+    except OSError:
+        shutil.copyfile(source, tmp)
+    os.replace(tmp, target)
 
 
 def file_stem(model: str) -> str:

@@ -2,7 +2,10 @@
 
 The FMUs (:mod:`harness.compiler.compiled`) are cached under ``build/fmu-cache``
 by a hash of the library sources, the model name, the options, the code of
-the translation and the versions of the tools.  Each carries a small record
+the translation and the versions of the tools.  Where the sources changed, a
+second key, of the flattened model itself (:func:`dae_hash`), finds the FMUs of
+a build whose model came out the same: an edit elsewhere in the library costs
+a flattening, not a build.  Each carries a small record
 ``resources/omniwheels.json`` (build counts, the names of its states, the
 messages of its ``terminate`` calls) that the harness reads for its reports;
 nothing an importer needs is in it: the FMU is complete without it.
@@ -10,6 +13,7 @@ nothing an importer needs is in it: the FMU is complete without it.
 
 from __future__ import annotations
 
+import bisect
 import hashlib
 import json
 import re
@@ -86,6 +90,34 @@ def cache_key(model: str, source_hash: str, options: ExportOptions) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
+def dae_hash(dae: dict) -> str:
+    """A hash of what a build reads from Rumoca's DAE: the DAE without its source map (the text of every file
+    of the library), each source span as the file and line it names (what the messages cite).
+
+    An edit elsewhere in the library (another class, a comment or a line below the model's, documentation
+    that the flattening leaves out) leaves it as it was; one that changes the model, or moves a line that a
+    message cites, changes it.
+    """
+    files = {}
+    for source, path, text in dae.get("source_map", {}).get("files", []):
+        files[source] = (path, [k for k, c in enumerate(text) if c == "\n"])
+
+    def where(span: object) -> object:
+        if not isinstance(span, dict) or span.get("source") not in files:
+            return span
+        path, newlines = files[span["source"]]
+        return f"{path}:{bisect.bisect_left(newlines, span.get('start', 0)) + 1}"
+
+    def canonical(node: object) -> object:
+        if isinstance(node, dict):
+            return {k: where(v) if k == "span" else canonical(v) for k, v in node.items() if k != "source_map"}
+        if isinstance(node, list):
+            return [canonical(x) for x in node]
+        return node
+
+    return hashlib.sha256(json.dumps(canonical(dae), sort_keys=True).encode()).hexdigest()[:20]
+
+
 def read_resource(fmu: Path) -> dict | None:
     """The build record stored in an FMU built here (None for foreign FMUs)."""
     with zipfile.ZipFile(fmu) as z:
@@ -94,5 +126,5 @@ def read_resource(fmu: Path) -> dict | None:
         return json.loads(z.read(RESOURCE))
 
 
-__all__ = ["BuildInfo", "DEFAULT_CACHE", "ExportOptions", "RESOURCE", "cache_key", "model_identifier",
+__all__ = ["BuildInfo", "DEFAULT_CACHE", "ExportOptions", "RESOURCE", "cache_key", "dae_hash", "model_identifier",
            "read_resource"]
