@@ -182,8 +182,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             build = routes.prepare(spec, "fmu", routes.Options(library_file=libraries))
             assert build.fmu is not None
             model_exchange.check_valid(build.fmu)
-            cls = frontend.find_class(model, libraries)
-            if cls is not None and cls.experiment is not None:  # a model without one has nothing to run
+            if spec.annotated:  # a model without an experiment annotation has nothing to run
                 routes.simulate(build, "fmu")
             print("ok" + (" (cached)" if build.cached else f" ({build.seconds:.1f} s)"))
         except HarnessError as error:

@@ -14,6 +14,7 @@ runtime's sources.
 from __future__ import annotations
 
 import datetime
+import functools
 import hashlib
 import json
 import os
@@ -70,11 +71,18 @@ class CompiledInfo:
 
 
 def runtime_hash() -> str:
-    """The code generator, the packer and the C runtime: part of the compiled FMUs' cache key."""
-    digest = hashlib.sha256()
+    """The code generator, the packer and the C runtime: part of the compiled FMUs' cache key (read again only
+    when one of their files changed)."""
     here = Path(__file__).parent
     modules = [here / name for name in ("codegen.py", "update.py", "compiled.py", "sundials.py")]
-    for path in [*modules, *sorted(RUNTIME.glob("*.[ch]"))]:
+    files = [*modules, *sorted(RUNTIME.glob("*.[ch]"))]
+    return _digest(tuple((path, path.stat().st_mtime_ns, path.stat().st_size) for path in files))
+
+
+@functools.lru_cache(maxsize=8)
+def _digest(stamped: tuple[tuple[Path, int, int], ...]) -> str:
+    digest = hashlib.sha256()
+    for path, _, _ in stamped:
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
     digest.update(sundials.VERSION.encode())

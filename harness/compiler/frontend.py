@@ -34,7 +34,7 @@ from harness.modelica import library, userlib
 from harness.modelica.scan import Experiment, LibraryScanError, ModelicaClass, read_source
 from harness.modelica.userlib import LibraryPaths, Sources
 
-__all__ = ["LibraryPaths", "ModelSpec", "class_description", "crash_risk", "dae", "experiment_of", "find_class", "load",
+__all__ = ["LibraryPaths", "ModelSpec", "class_description", "crash_risk", "dae", "experiment_of", "load",
            "parameter_values", "resolve", "source_key"]
 
 Modifiers = Mapping[str, float]
@@ -50,11 +50,6 @@ def source_key(model: str, library_file: LibraryPaths = None) -> str:
 
 def _key(sources: Sources) -> str:
     return sources.key() if sources.user else library.source_hash(library.LIBRARY_ROOT)
-
-
-def find_class(model: str, library_file: LibraryPaths = None) -> ModelicaClass | None:
-    """The scanned class of *model* (in OmniWheels or a user's library), None where the scan cannot tell."""
-    return _find(model, library_file)
 
 
 def _find(model: str, library_file: LibraryPaths) -> ModelicaClass | None:
@@ -328,6 +323,7 @@ class ModelSpec:
     name: str
     experiment: Experiment
     library_file: LibraryPaths = None
+    annotated: bool = True  # the model has an experiment annotation (else ``experiment`` holds the defaults)
 
     def window(self, route: str, start_time: float | None = None, stop_time: float | None = None,
                interval: float | None = None, tolerance: float | None = None) -> tuple[float, float, float, float]:
@@ -346,7 +342,9 @@ def resolve(model: str | ModelSpec, library_file: LibraryPaths = None) -> ModelS
     """*model* as a :class:`ModelSpec` (a spec as it is); UnknownModelError for a name that no library defines."""
     if isinstance(model, ModelSpec):
         return model
-    return ModelSpec(model, experiment_of(model, library_file=library_file), library_file)
+    cls = _find(model, library_file)
+    experiment = cls.experiment if cls is not None else None
+    return ModelSpec(model, experiment or Experiment(), library_file, annotated=experiment is not None)
 
 
 def parameter_values(model: str, *, library_file: LibraryPaths = None) -> dict[str, float]:

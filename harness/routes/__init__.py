@@ -30,7 +30,7 @@ call them.
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol
@@ -112,24 +112,32 @@ class _Native:
                                interval=options.interval, tolerance=options.tolerance, params=params or None)
 
 
-class _ModelExchange:
+class _CompiledFmu:
+    """What the two routes of the compiled FMU share: the run of its file by the route's ``runner``."""
+
+    runner: Callable[..., Result]
+
+    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
+        assert build.fmu is not None
+        return self.runner(build.fmu, _solver(build, options), start_values=dict(options.params) or None,
+                           model=build.model.name, events=events, outputs=options.outputs)
+
+
+class _ModelExchange(_CompiledFmu):
     name = "fmu"
     description = "compiled FMI 3.0 FMU, its Model Exchange interface in the harness's Python CVode loop"
+    runner = staticmethod(simulate_fmu)
 
     def prepare(self, model: ModelSpec, options: Options) -> Build:
         info = build_fmu(model, modifiers=_modifiers(options))
         return Build(self.name, model, info.fmu, info.cached, info.seconds, info.states, info.event_indicators,
                      info.nonlinear_blocks)
 
-    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
-        assert build.fmu is not None
-        return simulate_fmu(build.fmu, _solver(build, options), start_values=dict(options.params) or None,
-                            model=build.model.name, events=events, outputs=options.outputs)
 
-
-class _CoSimulation:
+class _CoSimulation(_CompiledFmu):
     name = "cs"
     description = "compiled FMU (FMI 3.0 or 2.0 Co-Simulation), CVODE inside, C output loop"
+    runner = staticmethod(simulate_cs)
 
     def prepare(self, model: ModelSpec, options: Options) -> Build:
         compiled = build_compiled(model, modifiers=_modifiers(options))
@@ -137,11 +145,6 @@ class _CoSimulation:
         return Build(self.name, model, compiled.fmu(options.fmi_version), compiled.cached, compiled.seconds,
                      int(counts.get("states", -1)), int(counts.get("event_indicators", -1)),
                      int(counts.get("nonlinear_blocks", -1)))
-
-    def simulate(self, build: Build, options: Options, events: EventLog | None) -> Result:
-        assert build.fmu is not None
-        return simulate_cs(build.fmu, _solver(build, options), start_values=dict(options.params) or None,
-                           model=build.model.name, events=events, outputs=options.outputs)
 
 
 class _OpenModelica:

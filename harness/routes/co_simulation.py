@@ -30,10 +30,9 @@ from harness.compiler.cache import read_resource
 from harness.compiler.codegen import SOLVER_MAX_STEP, SOLVER_SECONDS, SOLVER_TOLERANCE, STATISTICS
 from harness.errors import SimulationError
 from harness.result import Result
-from harness.routes.model_exchange import EventLog, SolverOptions, warning_text
+from harness.routes.model_exchange import EventLog, SolverOptions, checked_request, warning_text
 
 ROUTE = "cs"
-_EXCLUDED_KINDS = ("parameter", "calculatedParameter", "independent")
 
 
 class _Log:
@@ -56,13 +55,6 @@ class _Log:
             self.warnings.append(warning_text(text))
         elif status >= 2:
             self.errors.append(text)
-
-
-def default_outputs(md) -> list[str]:
-    """Every variable but parameters, the harness's internal ones and the solver's counters (discrete ones too)."""
-    return [v.name for v in md.modelVariables
-            if v.type in ("Real", "Float64", "Integer", "Int32", "Boolean") and v.causality not in _EXCLUDED_KINDS
-            and not v.name.startswith(("__", "solver."))]
 
 
 def _slave(md, unzipdir: str, log: _Log):
@@ -109,23 +101,11 @@ def simulate_cs(
     name = model or md.modelName
     if md.coSimulation is None:
         raise SimulationError(name, ROUTE, f"{fmu} offers no Co-Simulation interface")
-    variables = {v.name: v for v in md.modelVariables}
     values = dict(start_values or {})
-    unknown = sorted(set(values) - set(variables))
-    if unknown:
-        raise SimulationError(name, ROUTE, f"no variables named {unknown} in {fmu.name}")
-    fixed = sorted(n for n in values if variables[n].causality not in ("parameter", "input")
-                   and variables[n].initial != "exact")
-    if fixed:
-        raise SimulationError(name, ROUTE, f"{fixed} cannot be set: computed from other parameters or the equations "
-                              "(set the parameters they depend on)")
+    variables, outputs = checked_request(md, fmu, name, ROUTE, values, outputs)
     # Settings given as parameters win over the options (the FMU checks both).
     values.setdefault(SOLVER_TOLERANCE, options.tolerance)
     values.setdefault(SOLVER_MAX_STEP, options.max_step if options.max_step is not None else options.interval())
-    outputs = default_outputs(md) if outputs is None else outputs
-    missing = sorted(set(outputs) - set(variables))
-    if missing:
-        raise SimulationError(name, ROUTE, f"no variables named {missing} in {fmu.name}")
     vrs = [variables[n].valueReference for n in outputs]
     types = [variables[n].type for n in outputs]
     log = _Log()

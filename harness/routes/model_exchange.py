@@ -15,10 +15,11 @@ import ctypes
 import math
 import shutil
 import tempfile
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field
 from math import isclose
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -137,8 +138,37 @@ def check_valid(fmu: Path) -> None:
         raise ValidationError(str(fmu), problems)
 
 
-def _fmu_variables(md: ModelDescription) -> dict[str, object]:
-    return {v.name: v for v in md.modelVariables}
+_NOT_RECORDED = ("parameter", "calculatedParameter", "independent")
+
+
+def default_outputs(md: ModelDescription) -> list[str]:
+    """Every variable but parameters, the harness's internal ones and the solver's counters (discrete ones too)."""
+    return [v.name for v in md.modelVariables
+            if v.type in ("Real", "Float64", "Integer", "Int32", "Boolean") and v.causality not in _NOT_RECORDED
+            and not v.name.startswith(("__", "solver."))]
+
+
+def checked_request(md: ModelDescription, fmu: Path, name: str, route: str, start_values: Mapping[str, float],
+                    outputs: list[str] | None, states: Collection[str] = ()) -> tuple[dict[str, Any], list[str]]:
+    """The FMU's variables by name and the outputs to record (default: :func:`default_outputs`), after checking
+    what a run asks for: a :class:`SimulationError` for a start value or an output that names no variable, and
+    for a start value of a variable that the FMU computes (a parameter bound to others, e.g. R0 = 0.75*R, or an
+    algebraic variable: setting it would be silently ignored).  ``states`` may be set as well (an FMU whose
+    model description does not mark their start values ``exact``)."""
+    variables = {v.name: v for v in md.modelVariables}
+    unknown = sorted(set(start_values) - set(variables))
+    if unknown:
+        raise SimulationError(name, route, f"no variables named {unknown} in {fmu.name}")
+    fixed = sorted(n for n in start_values if variables[n].causality not in ("parameter", "input")
+                   and variables[n].initial != "exact" and n not in states)
+    if fixed:
+        raise SimulationError(name, route, f"{fixed} cannot be set: computed from other parameters or the equations "
+                              "(set the parameters they depend on)")
+    outputs = default_outputs(md) if outputs is None else list(outputs)
+    missing = sorted(set(outputs) - set(variables))
+    if missing:
+        raise SimulationError(name, route, f"no variables named {missing} in {fmu.name}")
+    return variables, outputs
 
 
 def simulate_fmu(
@@ -168,36 +198,14 @@ def simulate_fmu(
     side = read_resource(fmu) or {}
     if md.modelExchange is None:
         raise SimulationError(model or md.modelName, "fmu", f"{fmu} offers no Model Exchange interface")
-    variables = _fmu_variables(md)
-    unknown = sorted(set(start_values or {}) - set(variables))
-    if unknown:
-        raise SimulationError(model or md.modelName, "fmu", f"no variables named {unknown} in {fmu.name}")
-    states = set(side.get("states", []))
-    fixed = sorted(n for n in (start_values or {})
-                   if variables[n].causality not in ("parameter", "input") and n not in states)  # type: ignore[attr-defined]
-    if fixed:
-        # A parameter bound to others (e.g. R0 = 0.75*R) is computed in the FMU:
-        # setting it would be silently ignored, so say so instead.
-        raise SimulationError(model or md.modelName, "fmu",
-                              f"{fixed} cannot be set: computed from other parameters or the equations "
-                              "(set the parameters they depend on)")
-    if outputs is None:
-        outputs = [
-            v.name
-            for v in md.modelVariables
-            if v.type in ("Real", "Float64", "Integer", "Int32", "Boolean")
-            and v.causality not in ("parameter", "calculatedParameter", "independent")
-            and not v.name.startswith(("__", "solver."))
-        ]
-    missing = sorted(set(outputs) - set(variables))
-    if missing:
-        raise SimulationError(model or md.modelName, "fmu", f"no variables named {missing} in {fmu.name}")
+    variables, outputs = checked_request(md, fmu, model or md.modelName, "fmu", start_values or {}, outputs,
+                                         side.get("states", []))
     # Float64 outputs are read with one call per sample; Integer and Boolean ones (discrete variables) apart.
     # (Integer ones first, then Boolean ones: the order in which each sample reads them)
-    typed = ([n for n in outputs if variables[n].type in ("Integer", "Int32")]  # type: ignore[attr-defined]
-             + [n for n in outputs if variables[n].type == "Boolean"])  # type: ignore[attr-defined]
+    typed = ([n for n in outputs if variables[n].type in ("Integer", "Int32")]
+             + [n for n in outputs if variables[n].type == "Boolean"])
     outputs = [n for n in outputs if n not in typed] + typed
-    vrs = [variables[n].valueReference for n in outputs[:len(outputs) - len(typed)]]  # type: ignore[attr-defined]
+    vrs = [variables[n].valueReference for n in outputs[:len(outputs) - len(typed)]]
     start_values = dict(start_values or {})
 
     unzipdir = tempfile.mkdtemp(prefix="omniwheels-fmu-")
