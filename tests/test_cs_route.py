@@ -135,6 +135,9 @@ def test_cs_route_reports_the_solver_counters() -> None:
         assert key in r.stats
     assert r.stats["events"] >= 1 and r.stats["restarts"] == r.stats["events"]
     assert 0 < r.stats["jacobianEvaluations"] < r.stats["rhsEvaluations"]
+    # a Jacobian is factored at least once; each Newton iteration evaluates the right-hand side once
+    assert r.stats["jacobianEvaluations"] <= r.stats["linearSolverSetups"] <= r.stats["newtonIterations"]
+    assert r.stats["newtonIterations"] <= r.stats["rhsEvaluations"]
     clocks = ("odeSeconds", "rootSeconds", "jacobianSeconds", "linearSolverSeconds", "outputSeconds")
     assert all(r.stats[c] > 0 for c in clocks)  # a run with events, Newton iterations and outputs uses each
     assert sum(r.stats[c] for c in clocks) <= r.stats["integration_seconds"]  # parts of the run, not more

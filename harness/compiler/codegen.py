@@ -64,7 +64,7 @@ SOLVER_SECONDS = tuple(SOLVER_CLOCKS)
 # Integer statistics, in the order of the runtime's OW_STAT_* (ow_model.h).
 STATISTICS = ("solver.steps", "solver.rhsEvaluations", "solver.jacobianEvaluations", "solver.rootEvaluations",
               "solver.events", "solver.newtonFailures", "solver.errorTestFailures", "solver.restarts",
-              "solver.outputEvaluations")
+              "solver.outputEvaluations", "solver.newtonIterations", "solver.linearSolverSetups")
 NEWTON_RESIDUAL_LIMIT = 1e-6
 # FMI types of the discrete memory's kinds (enumerations are exposed as their Integer values)
 _TYPES = {"integer": "Integer", "enumeration": "Integer", "boolean": "Boolean", "terminate": "Integer",

@@ -19,8 +19,8 @@ reference; MuJoCo's step is chosen as its users would
 (:func:`harness.outputs.mujoco_models.choose_timestep`) and printed.  At the end one
 table of the cs route (states, steps, RHS, Jacobians, events, wall, RTF, error
 vs reference, MuJoCo's RTF and step, the ratio; ``build/bench/table.md``) and a
-profile of one run (``--profile MODEL``, default the roller forklift with
-inertia) that records every variable: the right-hand sides, the root function,
+profile of one run of each of ``--profile MODEL ...`` (default: the four
+examples beside MuJoCo) that records every variable: the right-hand sides, the root function,
 the Jacobian, the linear algebra and the outputs' evaluation from the runtime's
 clocks (``solver.*Seconds``), reading the outputs from a second run that records
 the states only, and CVODE's own work as the rest; with it, where the steps go:
@@ -273,7 +273,6 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
     return out
 
 
-PROFILE_MODEL = "OmniWheels.Examples.MecanumZigzagRollerInertia"
 TABLE_COLUMNS = ("example", "states", "steps", "RHS", "Jacobians", "events", "wall s", "RTF", "error vs reference",
                  "MuJoCo RTF (step)", "ratio ours/MuJoCo")
 
@@ -345,8 +344,8 @@ def step_density(model: str, stop_time: float | None) -> dict:
     t, steps, events = result.time, result["solver.steps"], result["solver.events"]
     fired = t[1:][np.diff(events) > 0]
     new_steps = np.diff(steps)
-    last = np.searchsorted(fired, t[1:], side="left") - 1  # the last event before each grid interval's end
-    since = np.where(last >= 0, t[1:] - fired[np.maximum(last, 0)], np.inf)
+    last = np.searchsorted(fired, t[1:], side="right") - 1  # the last event in or before each grid interval
+    since = t[1:] - np.concatenate([[-np.inf], fired])[last + 1]  # inf before the first event
     after = since <= AFTER_EVENT
     quiet_time = float(np.sum(np.diff(t)[~after]))
     return {"model": model, "steps": float(steps[-1]), "events": len(fired),
@@ -368,7 +367,9 @@ def print_profile(entry: dict) -> None:
     print(f"profile of one run: {entry['model'].rsplit('.', 1)[-1]}, cs route, integration "
           f"{entry['total_seconds']:.4f} s ({st.get('steps', 0):.0f} steps, {st.get('rhsEvaluations', 0):.0f} RHS, "
           f"{st.get('rootEvaluations', 0):.0f} root evaluations, {st.get('jacobianEvaluations', 0):.0f} Jacobians, "
-          f"{st.get('events', 0):.0f} events); recording the states only: {entry['states_only_seconds']:.4f} s")
+          f"{st.get('linearSolverSetups', 0):.0f} linear solver set-ups, {st.get('newtonIterations', 0):.0f} Newton "
+          f"iterations, {st.get('events', 0):.0f} events); recording the states only: "
+          f"{entry['states_only_seconds']:.4f} s")
     for part, seconds in entry["parts"].items():
         share = seconds / entry["total_seconds"] if entry["total_seconds"] else 0.0
         print(f"  {part:72s} {seconds:9.4f} s {100 * share:5.1f} %")
@@ -428,9 +429,10 @@ def main(argv: list[str] | None = None) -> int:
                    help="nRollers of the sweep, e.g. 3-16 or 6,8 ('' for none); below 5 the sweep shortens the spokes "
                         "R0 (bigger rollers) so that the roller ends keep a radius (see sweep_modifiers)")
     p.add_argument("--no-mujoco", action="store_true")
-    p.add_argument("--profile", default=PROFILE_MODEL, metavar="MODEL",
-                   help="the example whose cs-route time is split into model code, Jacobian, output and the rest "
-                        "('' for none)")
+    p.add_argument("--profile", nargs="*", default=list(MUJOCO_MODELS), metavar="MODEL",
+                   help="the examples whose cs-route time is split into model code, root function, Jacobian, linear "
+                        "algebra, outputs and CVODE, with where their steps go (default: the four beside MuJoCo; "
+                        "none without a MODEL)")
     p.add_argument("--sweep-cases", type=int, default=24,
                    help="cases of the Dask sweep's throughput run on 1 and 2 workers (0: none)")
     p.add_argument("--smoke", action="store_true", help="CI: one short example, cs route, no sweep, no MuJoCo")
@@ -475,13 +477,15 @@ def main(argv: list[str] | None = None) -> int:
     print("\n".join(["", f"cs route, one run ({time.strftime('%Y-%m-%d %H:%M')}, load "
                      f"{os.getloadavg()[0]:.1f}; wall: median of {repeat})", *table]))
     (args.out / ("table-smoke.md" if args.smoke else "table.md")).write_text("\n".join(table) + "\n")
-    profiled = SMOKE_MODEL if args.smoke else args.profile
-    if profiled and "cs" in chosen:
-        stop = MANOEUVRE if "Zigzag" in profiled and not args.smoke else None
-        report["profile"] = profile(profiled, repeat, stop)
-        print_profile(report["profile"])
-        report["steps"] = step_density(profiled, stop)
-        print_step_density(report["steps"])
+    profiled = [SMOKE_MODEL] if args.smoke else [m if "." in m else f"OmniWheels.Examples.{m}" for m in args.profile]
+    if "cs" in chosen:
+        report["profiles"] = []
+        for model in profiled:
+            stop = MANOEUVRE if "Zigzag" in model and not args.smoke else None
+            entry = profile(model, repeat, stop) | {"steps": step_density(model, stop)}
+            print_profile(entry)
+            print_step_density(entry["steps"])
+            report["profiles"].append(entry)
     path = args.out / ("bench-smoke.json" if args.smoke else "bench.json")
     path.write_text(json.dumps(report, indent=1))
     print(f"results: {path}")

@@ -462,6 +462,20 @@ ow_status ow_set_boolean(ow_instance* inst, const unsigned int vr[], size_t n, c
     return OW_OK;
 }
 
+/* What CVODE counts itself (since its last restart) of the statistic OW_STAT_k; 0 for the others. */
+static long cvode_count(void* cvode, int k) {
+    long n = 0;
+    switch (k) {
+        case OW_STAT_STEPS: CVodeGetNumSteps(cvode, &n); break;
+        case OW_STAT_NEWTON_FAILURES: CVodeGetNumNonlinSolvConvFails(cvode, &n); break;
+        case OW_STAT_ERROR_TEST_FAILURES: CVodeGetNumErrTestFails(cvode, &n); break;
+        case OW_STAT_NEWTON_ITERATIONS: CVodeGetNumNonlinSolvIters(cvode, &n); break;
+        case OW_STAT_LINEAR_SETUPS: CVodeGetNumLinSolvSetups(cvode, &n); break;
+        default: break;
+    }
+    return n;
+}
+
 /* Integer variables (also enumerations) and the solver statistics after the last Float64. */
 ow_status ow_get_integer(ow_instance* inst, const unsigned int vr[], size_t n, int values[]) {
     for (size_t i = 0; i < n; i++) {
@@ -473,14 +487,7 @@ ow_status ow_get_integer(ow_instance* inst, const unsigned int vr[], size_t n, i
         int k = (int)vr[i] - M.n_real;
         if (k < 0 || k >= OW_N_STATS)
             return ow_fail(inst, "%s: no Integer variable with value reference %u", M.model_name, vr[i]);
-        long long s = inst->stats[k];
-        if (inst->cvode && (k == OW_STAT_STEPS || k == OW_STAT_NEWTON_FAILURES || k == OW_STAT_ERROR_TEST_FAILURES)) {
-            long live = 0;
-            if (k == OW_STAT_STEPS) CVodeGetNumSteps(inst->cvode, &live);
-            if (k == OW_STAT_NEWTON_FAILURES) CVodeGetNumNonlinSolvConvFails(inst->cvode, &live);
-            if (k == OW_STAT_ERROR_TEST_FAILURES) CVodeGetNumErrTestFails(inst->cvode, &live);
-            s += live;
-        }
+        long long s = inst->stats[k] + (inst->cvode ? cvode_count(inst->cvode, k) : 0);
         values[i] = s > 2147483647LL ? 2147483647 : (int)s;
     }
     return OW_OK;
@@ -851,15 +858,7 @@ static void solver_error(int code, const char* module, const char* function, cha
 
 /* CVodeReInit clears CVODE's own counters: keep them before each restart. */
 static void bank_counters(ow_instance* inst) {
-    long n = 0;
-    CVodeGetNumSteps(inst->cvode, &n);
-    inst->stats[OW_STAT_STEPS] += n;
-    n = 0;
-    CVodeGetNumNonlinSolvConvFails(inst->cvode, &n);
-    inst->stats[OW_STAT_NEWTON_FAILURES] += n;
-    n = 0;
-    CVodeGetNumErrTestFails(inst->cvode, &n);
-    inst->stats[OW_STAT_ERROR_TEST_FAILURES] += n;
+    for (int k = 0; k < OW_N_STATS; k++) inst->stats[k] += cvode_count(inst->cvode, k);
 }
 
 static ow_status solver_flag(ow_instance* inst, int flag, const char* call) {

@@ -94,7 +94,8 @@ extern const ow_model_info OW_MODEL;
 /* Integer statistics of the solver, vr n_real + k. */
 enum {
     OW_STAT_STEPS, OW_STAT_RHS, OW_STAT_JACOBIANS, OW_STAT_ROOT_EVALS, OW_STAT_EVENTS,
-    OW_STAT_NEWTON_FAILURES, OW_STAT_ERROR_TEST_FAILURES, OW_STAT_RESTARTS, OW_STAT_OUTPUTS, OW_N_STATS
+    OW_STAT_NEWTON_FAILURES, OW_STAT_ERROR_TEST_FAILURES, OW_STAT_RESTARTS, OW_STAT_OUTPUTS,
+    OW_STAT_NEWTON_ITERATIONS, OW_STAT_LINEAR_SETUPS, OW_N_STATS
 };
 
 /* Where a run's time goes, Float64 statistics vr_seconds + k: the right-hand sides (ow_ode), the
