@@ -174,6 +174,7 @@ def test_step_density_finds_the_bounces_and_counts_every_step_once() -> None:
     between = entry["steps_per_second_between"] * entry["seconds_between"]
     assert entry["steps_after_events"] + between == pytest.approx(entry["steps"], rel=1e-12)
     assert entry["steps_after_events"] > 0 and between > 0
+    assert entry["seconds"] == pytest.approx(2.5)
     assert 0 < entry["seconds_between"] < 2.5 - 3 * bench.AFTER_EVENT  # three windows of 50 ms at least
 
 

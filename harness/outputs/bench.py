@@ -348,7 +348,7 @@ def step_density(model: str, stop_time: float | None) -> dict:
     since = t[1:] - np.concatenate([[-np.inf], fired])[last + 1]  # inf before the first event
     after = since <= AFTER_EVENT
     quiet_time = float(np.sum(np.diff(t)[~after]))
-    return {"model": model, "steps": float(steps[-1]), "events": len(fired),
+    return {"model": model, "steps": float(steps[-1]), "events": len(fired), "seconds": float(t[-1] - t[0]),
             "steps_after_events": float(new_steps[after].sum()),
             "steps_per_event": float(new_steps[after].sum()) / max(1, len(fired)),
             "seconds_between": quiet_time,
@@ -357,9 +357,10 @@ def step_density(model: str, stop_time: float | None) -> dict:
 
 def print_step_density(entry: dict) -> None:
     share = entry["steps_after_events"] / entry["steps"] if entry["steps"] else 0.0
+    after = 1 - entry["seconds_between"] / entry["seconds"] if entry["seconds"] else 0.0
     print(f"  steps: {100 * share:.0f} % of the {entry['steps']:.0f} within {1e3 * AFTER_EVENT:.0f} ms after one "
-          f"of the {entry['events']} events ({entry['steps_per_event']:.0f} per event); between them "
-          f"{entry['steps_per_second_between']:.0f} steps per second of model time")
+          f"of the {entry['events']} events ({100 * after:.0f} % of the time; {entry['steps_per_event']:.0f} per "
+          f"event); between them {entry['steps_per_second_between']:.0f} steps per second of model time")
 
 
 def print_profile(entry: dict) -> None:
