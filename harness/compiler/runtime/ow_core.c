@@ -10,6 +10,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "ow_core.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -198,10 +199,11 @@ ow_status ow_reset(ow_instance* inst) {
 
 static double* states(ow_instance* inst) { return inst->v + M.state_offset; }
 
+/* Without a branch per value (|NaN| <= DBL_MAX is false too), so that the compiler can vectorise it. */
 static int finite_all(const double* a, int n) {
-    for (int i = 0; i < n; i++)
-        if (!isfinite(a[i])) return 0;
-    return 1;
+    int ok = 1;
+    for (int i = 0; i < n; i++) ok &= fabs(a[i]) <= DBL_MAX;
+    return ok;
 }
 
 static double* discrete(ow_instance* inst) { return inst->v + M.discrete_offset; }
@@ -293,6 +295,11 @@ static ow_status check_finite(ow_instance* inst, int with_outputs) {
     int ranges[3][2] = {{M.discrete_offset, M.discrete_offset + M.n_discrete},
                         {M.state_offset, M.state_offset + M.n_states},
                         {M.out_offset, with_outputs ? M.out_offset + M.n_out : M.out_offset}};
+    /* One tight pass over the values first (at every output point, most of them are outputs); the names
+     * only when one is not finite. */
+    int all_finite = 1;
+    for (int r = 0; r < 3; r++) all_finite &= finite_all(inst->v + ranges[r][0], ranges[r][1] - ranges[r][0]);
+    if (all_finite) return OW_OK;
     char text[1200];
     size_t n = 0;
     int bad = 0;
