@@ -155,12 +155,30 @@ def test_the_table_puts_mujoco_beside_our_cs_run_as_a_ratio() -> None:
                     stats={"steps": 25300, "rhsEvaluations": 40000, "jacobianEvaluations": 900, "events": 197})
     other = bench.Row("OmniWheels.Examples.MecanumStraight", "fmu", 5.0, wall_s=1.0)
     lines = bench.summary_table({(model, "cs"): row, (other.model, "fmu"): other},
-                                [{"model": model, "mujoco_rtf": 20.0, "timestep": 2e-3,
-                                  "rtf_ratio_ours_over_mujoco": 40.0 / 20.0}])
+                                [{"model": model, "mujoco_rtf": 20.0, "timestep": 2e-3, "ours_rtf": 42.0,
+                                  "rtf_ratio_ours_over_mujoco": 42.0 / 20.0}])
     assert len(lines) == 3  # header, rule, the one cs row
     cells = [c.strip() for c in lines[2].strip("|").split("|")]
     assert cells == ["MecanumZigzagRollers", "16", "25300", "40000", "900", "197", "0.2500", "40.0",
-                     "0.710 % / 0.750 deg", "20.0 (2 ms)", "2.00"]
+                     "0.710 % / 0.750 deg", "42.0 / 20.0 (2 ms)", "2.10"]
+
+
+def test_the_ratio_takes_both_sides_in_turn_so_that_a_drifting_load_falls_on_both() -> None:
+    """A machine that slows by 10 % with every run (a load that builds up during the bench): ours costs 1, theirs 4.
+    Taken in turn, the medians keep the ratio within 10 % of 4; five of ours and then five of theirs would be 42 %
+    off (the medians of 1.0-1.4 and 1.5-1.9)."""
+    calls: list[str] = []
+
+    def timed(side: str, cost: float):
+        def run() -> float:
+            calls.append(side)
+            return cost * (1 + 0.1 * (len(calls) - 1))
+        return run
+
+    ours, theirs = bench.interleaved(timed("ours", 1.0), timed("theirs", 4.0), 5)
+    assert calls == ["ours", "theirs"] * 5
+    assert (ours, theirs) == (pytest.approx(1.4), pytest.approx(4 * 1.5))
+    assert theirs / ours == pytest.approx(4.0, rel=0.1)
 
 
 def test_step_density_finds_the_bounces_and_counts_every_step_once() -> None:

@@ -15,10 +15,12 @@ the zigzag) for nRollers = 3..16 (below 5 with shorter spokes, see
 forklift and kiwi platform with roller bodies (:mod:`harness.outputs.mujoco_models`,
 bench-only dependency), run in the same process, with the ratio of real-time
 factors and each one's deviation from eqs. (8)/(9) and from the finite-roller
-reference; MuJoCo's step is chosen as its users would
+reference; the ratio is one of medians of ``--repeat`` runs of each side taken
+in turn (:func:`interleaved`: the machine's load drifts, by a factor of two
+within a minute on a busy one, and so falls on both sides alike); MuJoCo's step is chosen as its users would
 (:func:`harness.outputs.mujoco_models.choose_timestep`) and printed.  At the end one
 table of the cs route (states, steps, RHS, Jacobians, events, wall, RTF, error
-vs reference, MuJoCo's RTF and step, the ratio; ``build/bench/table.md``) and a
+vs reference, the RTFs of the runs in turn with MuJoCo's step, the ratio; ``build/bench/table.md``) and a
 profile of one run of each of ``--profile MODEL ...`` (default: the four
 examples beside MuJoCo) that records every variable: the right-hand sides, the root function,
 the Jacobian, the linear algebra and the outputs' evaluation from the runtime's
@@ -39,6 +41,7 @@ no sweep, no MuJoCo, no Dask.  Speed is measured here, never asserted in the tes
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import os
@@ -46,6 +49,7 @@ import shutil
 import statistics
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
@@ -123,16 +127,42 @@ def _tracking(result, build: routes.Build | None) -> tuple[float | None, float |
     return metrics.relative_position_error, metrics.max_heading_error_deg, plain.relative_position_error
 
 
+def _recording(build: routes.Build, options: routes.Options) -> routes.Options:
+    """A platform's run records what its row is computed from (the pose, speeds and wheel signals), as a user
+    records what they look at; every other variable stays available on request."""
+    if build.fmu is not None and platforms.is_platform_example(platforms.parameters_of(build.fmu)):
+        return replace(options, outputs=platform_signals(build.fmu))
+    return options
+
+
+def _seconds(build: routes.Build, options: routes.Options) -> float:
+    return _timed(build, options)[0]
+
+
+def _mujoco_seconds(parameters: dict[str, float], setup: platforms.PlatformSetup, n_rollers: int,
+                    timestep: float) -> float:
+    from harness.outputs import mujoco_models
+
+    return mujoco_models.run(parameters, setup, n_rollers, MANOEUVRE, INTERVAL, timestep).seconds
+
+
+def interleaved(ours: Callable[[], float], theirs: Callable[[], float], repeat: int) -> tuple[float, float]:
+    """The medians of ``repeat`` timings of each, taken in turn (ours, theirs, ours, ...): a change in the
+    machine's load during the bench then falls on both sides of the ratio alike."""
+    walls: tuple[list[float], list[float]] = ([], [])
+    for _ in range(max(1, repeat)):
+        walls[0].append(ours())
+        walls[1].append(theirs())
+    return statistics.median(walls[0]), statistics.median(walls[1])
+
+
 def measure(model: str, route: str, repeat: int, options: routes.Options, stop_time: float) -> Row:
     row = Row(model, route, stop_time)
     try:
         build = routes.prepare(model, route, options)
         row.build_s = build.seconds
         row.states, row.event_indicators = build.states, build.event_indicators
-        if build.fmu is not None and platforms.is_platform_example(platforms.parameters_of(build.fmu)):
-            # a platform's run records what its row is computed from (the pose, speeds and wheel signals),
-            # as a user records what they look at; every other variable stays available on request
-            options = replace(options, outputs=platform_signals(build.fmu))
+        options = _recording(build, options)
         walls, result = [], None
         for _ in range(repeat):
             wall, result = _timed(build, options)
@@ -221,8 +251,11 @@ def sweep_throughput(cases: int, out: Path) -> dict:
     return entry
 
 
-def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) -> list[dict]:
-    """The forklift and the kiwi in MuJoCo with roller bodies, against our cs route on the same manoeuvre."""
+def mujoco_side_by_side(rows: dict[tuple[str, str], Row], repeat: int = 5, n_rollers: int = 6) -> list[dict]:
+    """The forklift and the kiwi in MuJoCo with roller bodies, against our cs route on the same manoeuvre.
+
+    The ratio is one of medians of ``repeat`` runs of each side, taken in turn (:func:`interleaved`).
+    """
     try:
         from harness.outputs import mujoco_models
     except ImportError as error:  # pragma: no cover - the bench extra is missing
@@ -243,22 +276,30 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
                                                              MANOEUVRE, INTERVAL)
         choice = runs[setup.kind]
         run = choice.run
+        parameters = platforms.parameters_of(build.fmu)
+        seconds = run.seconds
+        if ours is not None and ours.rtf:
+            recorded = _recording(build, routes.Options(stop_time=MANOEUVRE))
+            ours_seconds, seconds = interleaved(
+                functools.partial(_seconds, build, recorded),
+                functools.partial(_mujoco_seconds, parameters, setup, n_rollers, choice.timestep), repeat)
         vx, vy, om = turn_while_translate(run.t)
         w = setup.geometry.inverse(vx, vy, om)
         finite = (MecanumGeometry(setup.geometry.L, setup.geometry.W, setup.geometry.R, setup.geometry.roller_angle,
                                   finite_roller_factor(n_rollers)) if setup.kind == "mecanum" else setup.geometry)
-        entry: dict = {"model": model, "nRollers": n_rollers, "mujoco_seconds": run.seconds,
-                       "mujoco_rtf": MANOEUVRE / run.seconds, "mujoco_steps": run.steps,
+        entry: dict = {"model": model, "nRollers": n_rollers, "mujoco_seconds": seconds,
+                       "mujoco_rtf": MANOEUVRE / seconds, "mujoco_steps": run.steps,
                        "timestep": choice.timestep, "timestep_tried": choice.tried,
-                       "armature": mujoco_models.reflected_inertia(platforms.parameters_of(build.fmu), setup.n_wheels)}
+                       "armature": mujoco_models.reflected_inertia(parameters, setup.n_wheels)}
         for label, geometry in (("plain", setup.geometry), ("finite_roller", finite)):
             ref = integrate_pose(run.t, *geometry.forward(w))
             m = tracking_metrics(ref, run.t, run.x, run.y, run.psi, run.wheel_speeds, run.body_velocity, geometry)
             entry[f"mujoco_position_error_{label}"] = m.relative_position_error
             entry[f"mujoco_heading_error_deg_{label}"] = m.max_heading_error_deg
         if ours is not None and ours.rtf:
-            entry["ours_rtf"] = ours.rtf
-            entry["rtf_ratio_ours_over_mujoco"] = ours.rtf / entry["mujoco_rtf"]
+            entry["ours_seconds"] = ours_seconds
+            entry["ours_rtf"] = MANOEUVRE / ours_seconds
+            entry["rtf_ratio_ours_over_mujoco"] = seconds / ours_seconds
             entry["ours_position_error"] = ours.position_error
             entry["ours_position_error_plain"] = ours.position_error_plain
         out.append(entry)
@@ -274,7 +315,7 @@ def mujoco_side_by_side(rows: dict[tuple[str, str], Row], n_rollers: int = 6) ->
 
 
 TABLE_COLUMNS = ("example", "states", "steps", "RHS", "Jacobians", "events", "wall s", "RTF", "error vs reference",
-                 "MuJoCo RTF (step)", "ratio ours/MuJoCo")
+                 "in turn: ours RTF / MuJoCo RTF (step)", "ratio ours/MuJoCo")
 
 
 def summary_table(rows: dict[tuple[str, str], Row], mujoco: list[dict]) -> list[str]:
@@ -291,7 +332,8 @@ def summary_table(rows: dict[tuple[str, str], Row], mujoco: list[dict]) -> list[
         cells = [model.rsplit(".", 1)[-1], _fmt(row.states, "d"), *(_fmt(st.get(k), ".0f") for k in
                  ("steps", "rhsEvaluations", "jacobianEvaluations", "events")), _fmt(row.wall_s, ".4f"),
                  _fmt(row.rtf, ".1f"), err,
-                 f"{mj['mujoco_rtf']:.1f} ({1e3 * mj['timestep']:g} ms)" if mj else "-",
+                 (f"{_fmt(mj.get('ours_rtf'), '.1f')} / {mj['mujoco_rtf']:.1f} ({1e3 * mj['timestep']:g} ms)"
+                  if mj else "-"),
                  _fmt(mj.get("rtf_ratio_ours_over_mujoco"), ".2f")]
         lines.append("| " + " | ".join(cells) + " |")
     return lines
@@ -473,10 +515,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.sweep_cases and not args.smoke:
         report["sweep"] = sweep_throughput(args.sweep_cases, args.out)
     if mujoco:
-        report["mujoco"] = mujoco_side_by_side(rows)
+        report["mujoco"] = mujoco_side_by_side(rows, repeat)
     table = summary_table(rows, report.get("mujoco", []))
     print("\n".join(["", f"cs route, one run ({time.strftime('%Y-%m-%d %H:%M')}, load "
-                     f"{os.getloadavg()[0]:.1f}; wall: median of {repeat})", *table]))
+                     f"{os.getloadavg()[0]:.1f}; wall: median of {repeat}"
+                     + (f"; MuJoCo and the ratio: medians of {repeat} runs of each side in turn" if mujoco else "")
+                     + ")", *table]))
     (args.out / ("table-smoke.md" if args.smoke else "table.md")).write_text("\n".join(table) + "\n")
     profiled = [SMOKE_MODEL] if args.smoke else [m if "." in m else f"OmniWheels.Examples.{m}" for m in args.profile]
     if "cs" in chosen:
