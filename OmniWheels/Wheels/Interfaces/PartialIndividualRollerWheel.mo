@@ -32,6 +32,8 @@ partial model PartialIndividualRollerWheel
 
   Units.AngularVelocity w[nRollers] "Spin of each roller about its own axis a_i, relative to the hub";
   Units.Angle alpha[nRollers] "Angle of spoke i, alpha_i = phi + 2*pi*i/n (pi: pointing down)";
+  Real sinAlpha[nRollers](each final unit="1") "sin(alpha_i)";
+  Real cosAlpha[nRollers](each final unit="1") "cos(alpha_i)";
   Real u[nRollers, 3](each final unit="1") "Unit vector of spoke i, sin(alpha_i)*Ce_x + cos(alpha_i)*Ce_z (eq. 3)";
   Real t[nRollers, 3](each final unit="1") "Rim tangent at spoke i, -cos(alpha_i)*Ce_x + sin(alpha_i)*Ce_z (= Ce_x at the bottom)";
   Real a[nRollers, 3](each final unit="1") "Axis of roller i, cos(rollerAngle)*t_i + sin(rollerAngle)*Ce_y";
@@ -102,9 +104,14 @@ equation
   for i in 1:nRollers loop
     // Geometry of roller i (eq. 3 with the hub angle; alpha = pi is the bottom).
     alpha[i] = phi + 2*OmniWheels.Constants.pi*i/nRollers;
+    // By angle addition from the hub angle: one sin/cos of phi per wheel, the
+    // spokes' offsets 2*pi*i/n are parameters (half the transcendental calls
+    // of a right-hand side of the 4x6-roller forklift).
+    sinAlpha[i] = sin(phi)*cos(2*OmniWheels.Constants.pi*i/nRollers) + cos(phi)*sin(2*OmniWheels.Constants.pi*i/nRollers);
+    cosAlpha[i] = cos(phi)*cos(2*OmniWheels.Constants.pi*i/nRollers) - sin(phi)*sin(2*OmniWheels.Constants.pi*i/nRollers);
     for k in 1:3 loop
-      u[i, k] = sin(alpha[i])*Ce_x[k] + cos(alpha[i])*Ce_z[k];
-      t[i, k] = -cos(alpha[i])*Ce_x[k] + sin(alpha[i])*Ce_z[k];
+      u[i, k] = sinAlpha[i]*Ce_x[k] + cosAlpha[i]*Ce_z[k];
+      t[i, k] = -cosAlpha[i]*Ce_x[k] + sinAlpha[i]*Ce_z[k];
       a[i, k] = cos(rollerAngle)*t[i, k] + sin(rollerAngle)*Ce_y[k];
     end for;
     cosBeta[i] = -(u[i, :]*We_z)/nPerp;
