@@ -355,10 +355,19 @@ def profile(model: str, repeat: int, stop_time: float | None) -> dict:
     options = routes.Options(stop_time=stop_time)
     build = routes.prepare(model, "cs", options)
     states = list((read_resource(build.fmu) or {}).get("states", []))
-    runs = [routes.simulate(build, "cs", options).stats for _ in range(max(1, repeat))]
+    runs: list[dict] = []
+
+    def recording_all() -> float:
+        runs.append(routes.simulate(build, "cs", options).stats)
+        return float(runs[-1]["integration_seconds"])
+
+    def recording_states() -> float:
+        return float(routes.simulate(build, "cs", replace(options, outputs=states)).stats["integration_seconds"])
+
+    # in turn, as against MuJoCo: the reading is the difference of the two, and the first share to go wrong
+    # when the machine's speed drifts between them
+    _, quiet = interleaved(recording_all, recording_states, repeat)
     median = sorted(runs, key=lambda st: st["integration_seconds"])[len(runs) // 2]
-    quiet = statistics.median(routes.simulate(build, "cs", replace(options, outputs=states)).stats[
-        "integration_seconds"] for _ in range(max(1, repeat)))
     total = median["integration_seconds"]
     parts = {label: median.get(clock, 0.0) for clock, label in PROFILE_CLOCKS.items()}
     counted = sum(parts.values())
