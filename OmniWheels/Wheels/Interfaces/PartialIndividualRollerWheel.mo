@@ -31,6 +31,8 @@ partial model PartialIndividualRollerWheel
     "Radius of a roller at its ends (beta = +-pi/n), must be > 0";
 
   Units.AngularVelocity w[nRollers] "Spin of each roller about its own axis a_i, relative to the hub";
+  final parameter Units.Angle spokeOffset[nRollers] = {2*OmniWheels.Constants.pi*i/nRollers for i in 1:nRollers}
+    "Angle of spoke i from the hub angle, 2*pi*i/n";
   Units.Angle alpha[nRollers] "Angle of spoke i, alpha_i = phi + 2*pi*i/n (pi: pointing down)";
   Real sinAlpha[nRollers](each final unit="1") "sin(alpha_i)";
   Real cosAlpha[nRollers](each final unit="1") "cos(alpha_i)";
@@ -103,12 +105,12 @@ equation
 
   for i in 1:nRollers loop
     // Geometry of roller i (eq. 3 with the hub angle; alpha = pi is the bottom).
-    alpha[i] = phi + 2*OmniWheels.Constants.pi*i/nRollers;
-    // By angle addition from the hub angle: one sin/cos of phi per wheel, the
-    // spokes' offsets 2*pi*i/n are parameters (half the transcendental calls
-    // of a right-hand side of the 4x6-roller forklift).
-    sinAlpha[i] = sin(phi)*cos(2*OmniWheels.Constants.pi*i/nRollers) + cos(phi)*sin(2*OmniWheels.Constants.pi*i/nRollers);
-    cosAlpha[i] = cos(phi)*cos(2*OmniWheels.Constants.pi*i/nRollers) - sin(phi)*sin(2*OmniWheels.Constants.pi*i/nRollers);
+    alpha[i] = phi + spokeOffset[i];
+    // By angle addition from the hub angle: one sin/cos of phi per wheel, those
+    // of the spokes' offsets are parameters (half the transcendental calls of a
+    // right-hand side of the 4x6-roller forklift).
+    sinAlpha[i] = sin(phi)*cos(spokeOffset[i]) + cos(phi)*sin(spokeOffset[i]);
+    cosAlpha[i] = cos(phi)*cos(spokeOffset[i]) - sin(phi)*sin(spokeOffset[i]);
     for k in 1:3 loop
       u[i, k] = sinAlpha[i]*Ce_x[k] + cosAlpha[i]*Ce_z[k];
       t[i, k] = -cosAlpha[i]*Ce_x[k] + sinAlpha[i]*Ce_z[k];
