@@ -104,7 +104,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
-def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float]) -> Result:
+def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float],
+                       events: model_exchange.EventLog | None) -> Result:
     """A given .fmu file on the cs route (its Co-Simulation interface) or the fmu route (Model Exchange)."""
     if args.route not in ("fmu", "cs"):
         raise UsageError(f"an FMU file is simulated on the fmu or the cs route, not {args.route!r}")
@@ -116,7 +117,19 @@ def _simulate_fmu_file(args: argparse.Namespace, params: dict[str, float]) -> Re
         raise UsageError(f"{fmu}: {exc}") from None
     run = simulate_cs if args.route == "cs" else model_exchange.simulate_fmu
     return run(fmu, model_exchange.SolverOptions(t0, t1, dt, rtol, args.max_step), start_values=params,
-               outputs=args.output_variables, model=fmu.stem)
+               outputs=args.output_variables, model=fmu.stem, events=events)
+
+
+def _print_step_limits(events: model_exchange.EventLog, shown: int = 10) -> None:
+    """The states that set the most steps, with their shares (``--step-limits``)."""
+    total = sum(events.step_limits.values())
+    ranked = sorted(events.step_limits.items(), key=lambda kv: -kv[1])
+    print(f"  steps set by (the state with the largest weighted local error in each of the {total} steps):")
+    for state, count in ranked[:shown]:
+        print(f"  {state:48s} {count:8d} {100 * count / (total or 1):6.1f} %")
+    if len(ranked) > shown:
+        rest = sum(count for _, count in ranked[shown:])
+        print(f"  {f'({len(ranked) - shown} more states)':48s} {rest:8d} {100 * rest / (total or 1):6.1f} %")
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
@@ -124,11 +137,14 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     params = _params(args.param, args.start_value)
     if args.output_variables and args.route not in ("fmu", "cs"):
         raise UsageError(f"--output-variables needs the fmu or the cs route, not {args.route!r}")
+    if args.step_limits and args.route != "cs":
+        raise UsageError(f"--step-limits needs the cs route (the FMU's own CVODE counts them), not {args.route!r}")
+    events = model_exchange.EventLog(count_step_limits=True) if args.step_limits else None
     if _is_fmu_file(args.model):
         if args.library:
             raise UsageError("--library names Modelica libraries; an FMU file needs none")
         t0 = time.perf_counter()
-        result = _simulate_fmu_file(args, params)
+        result = _simulate_fmu_file(args, params, events)
         stem = Path(args.model).stem
     else:
         options = routes.Options(stop_time=args.stop_time, start_time=args.start_time,
@@ -137,7 +153,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                                  library_file=args.library or None)
         build = routes.prepare(args.model, args.route, options)  # so that the time below is the simulation's
         t0 = time.perf_counter()
-        result = routes.simulate(build, args.route, options)
+        result = routes.simulate(build, args.route, options, events=events)
         stem = file_stem(args.model)
     seconds = time.perf_counter() - t0
     if args.output_file is not None:
@@ -158,6 +174,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.stats:
         for key, value in result.stats.items():
             print(f"  {key:28s} {value:g}")
+    if events is not None:
+        _print_step_limits(events)
     return 0
 
 
@@ -331,6 +349,9 @@ def parser() -> argparse.ArgumentParser:
                    + f" (default: {routes.DEFAULT_ROUTE})")
     s.add_argument("--fmi-version", choices=["2.0", "3.0"], default="3.0", help="cs route: which compiled FMU")
     s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
+    s.add_argument("--step-limits", action="store_true",
+                   help="cs route: print which states set the solver's steps (in each step the one with the largest "
+                        "weighted local error; the FMU then steps one step at a time, the same steps)")
     s.add_argument("--start-time", type=float, default=None, help="default: the experiment annotation's")
     s.add_argument("--stop-time", type=float, default=None, help="default: the experiment annotation's")
     s.add_argument("--output-interval", type=float, default=None, help="default: the experiment's Interval")

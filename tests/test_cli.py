@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_compiled_fmu import SCALES  # a decay beside a fast oscillator, a user's own package
 
 from harness import cli
 from harness.checks import oracles
@@ -69,6 +70,7 @@ def test_info_lists_what_a_master_sees(capsys: pytest.CaptureFixture[str], ball_
     (["simulate", BALL, "--start-value", "h0", "high"], "--start-value h0: 'high' is not a number"),
     (["simulate", BALL, "--param", "h0"], "--param expects name=value"),
     (["simulate", BALL, "--route", "native", "--output-variables", "h"], "needs the fmu or the cs route"),
+    (["simulate", BALL, "--route", "fmu", "--step-limits"], "--step-limits needs the cs route"),
 ])
 def test_a_usage_error_exits_2_naming_it(capsys: pytest.CaptureFixture[str], argv: list[str],
                                           message: str) -> None:
@@ -88,3 +90,17 @@ def test_the_readmes_python_example_runs_as_printed(capsys: pytest.CaptureFixtur
     np.testing.assert_allclose(result["h"], exact["h"], atol=1e-3)
     printed = capsys.readouterr().out.split()
     assert float(printed[0]) == pytest.approx(float(result["h"][-1])) and float(printed[1]) > 0
+
+
+def test_step_limits_of_a_users_own_model(capsys: pytest.CaptureFixture[str], write_mo, tmp_path: Path) -> None:
+    """--step-limits on a model outside the library: the 5 Hz oscillator, not the decay beside it, sets the steps
+    (its derivatives are omega^k times larger), and the counts add up to the steps of --stats."""
+    library = write_mo("Scales", SCALES)
+    assert cli.main(["simulate", "Scales.SlowAndFast", "--library", str(library), "--stats", "--step-limits",
+                     "--out", str(tmp_path)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    steps = int(float(next(line.split()[1] for line in lines if line.split()[:1] == ["steps"])))
+    counted = {line.split()[0]: int(line.split()[1]) for line in lines[lines.index(next(
+        line for line in lines if "steps set by" in line)) + 1:]}
+    assert sum(counted.values()) == steps
+    assert set(counted) <= {"x", "v", "slow"} and counted.get("slow", 0) <= 0.01 * steps

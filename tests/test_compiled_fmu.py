@@ -25,7 +25,7 @@ from harness.compiler.compiled import RUNTIME_SOURCES, VERSIONS, runtime_objects
 from harness.errors import SimulationError
 from harness.modelica import library
 from harness.routes.co_simulation import simulate_cs
-from harness.routes.model_exchange import EventLog, SolverOptions, validate
+from harness.routes.model_exchange import EventLog, SolverOptions, simulate_fmu, validate
 
 VERIFICATION = [c.name for c in library.simulatable_models() if c.name.startswith("OmniWheels.Verification.")]
 TIGHT = 1e-10
@@ -294,3 +294,78 @@ def test_the_runtime_is_compiled_once_for_every_model(tmp_path: Path) -> None:
     assert set(first) == set(RUNTIME_SOURCES) and all(path.stat().st_size > 0 for path in first.values())
     first["ow_core"].unlink()  # a missing object is compiled anew, not taken for built
     assert runtime_objects(sun, tmp_path)["ow_core"].is_file()
+
+
+SCALES = """
+package Scales
+  model SlowAndFast "A decay of rate 1 beside an uncoupled oscillator of 5 Hz"
+    parameter Real omega(unit="rad/s") = 2*3.141592653589793*5 "Angular frequency of the oscillator";
+    Real slow(start=1, fixed=true) "Decays at rate 1";
+    Real x(start=1, fixed=true) "The oscillator's position";
+    Real v(start=0, fixed=true) "The oscillator's speed";
+  equation
+    der(slow) = -slow;
+    der(x) = v;
+    der(v) = -omega^2*x;
+    annotation (experiment(StopTime=2, Tolerance=1e-8));
+  end SlowAndFast;
+
+  model Chords "Three uncoupled oscillators of 1, 4 and 16 Hz, in arrays"
+    parameter Real omega[3](each unit="rad/s") = 2*3.141592653589793*{1, 4, 16} "Angular frequencies";
+    Real x[3](each start=1, each fixed=true) "Positions";
+    Real v[3](each start=0, each fixed=true) "Speeds";
+    Real slow(start=1, fixed=true) "Decays at rate 1";
+  equation
+    der(x) = v;
+    for i in 1:3 loop
+      der(v[i]) = -omega[i]^2*x[i];
+    end for;
+    der(slow) = -slow;
+    annotation (experiment(StopTime=1, Tolerance=1e-8));
+  end Chords;
+end Scales;
+"""
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_step_limits_name_the_fast_state_and_leave_the_run_as_it_is(version: str, write_mo) -> None:
+    """The local error of a step of order q grows with the (q+1)-th derivative of the solution, omega^(q+1)
+    times larger for the oscillator than for the decay: the oscillator sets the steps.  Counting them takes the
+    same steps (the solution and the counters of a run without counting, bit for bit), each step counted once."""
+    path = write_mo("Scales", SCALES)
+    fmu = build_compiled("Scales.SlowAndFast", library_file=path, cache_dir=path.parent / "cache").fmu(version)
+    options = SolverOptions(0.0, 2.0, 0.01, 1e-8)
+    counted = EventLog(count_step_limits=True)
+    result = simulate_cs(fmu, options, model="Scales.SlowAndFast", events=counted)
+    plain = simulate_cs(fmu, options, model="Scales.SlowAndFast")
+    steps = result.stats["steps"]
+    assert sum(counted.step_limits.values()) == steps > 100
+    assert set(counted.step_limits) <= {"slow", "x", "v"}
+    assert counted.step_limits.get("slow", 0) <= 0.01 * steps, counted.step_limits
+    assert plain.stats["steps"] == steps and plain.stats["rhsEvaluations"] == result.stats["rhsEvaluations"]
+    for name in ("slow", "x", "v"):
+        np.testing.assert_array_equal(result[name], plain[name])
+    omega = 2 * np.pi * 5
+    np.testing.assert_allclose(result["x"], np.cos(omega * result.time), atol=1e-5)
+    np.testing.assert_allclose(result["slow"], np.exp(-result.time), atol=1e-7)
+
+
+def test_the_bench_gathers_the_step_limits_of_an_array_and_puts_the_fastest_first(write_mo) -> None:
+    """Of three oscillators the 16 Hz one, whose derivatives are the largest, sets the steps: its two states
+    x[3] and v[3] gathered over the index with the others as x[*] and v[*], the decay far behind."""
+    from harness.outputs import bench
+
+    entry = bench.step_limits("Scales.Chords", None, library_file=write_mo("Scales", SCALES))
+    assert entry["counted"] == entry["steps"] == sum(entry["states"].values()) == sum(entry["each"].values())
+    assert set(entry["states"]) <= {"x[*]", "v[*]", "slow"} and list(entry["states"])[0] != "slow"
+    fastest = entry["each"].get("x[3]", 0) + entry["each"].get("v[3]", 0)
+    assert fastest >= 0.9 * entry["counted"], entry["each"]
+    assert entry["states"].get("slow", 0) <= 0.01 * entry["counted"]
+
+
+def test_step_limits_are_counted_on_the_cs_route_only(compiled) -> None:
+    """The fmu route's CVODE is fmpy's, which does not count them: asking there is an error, not an empty count."""
+    model = "OmniWheels.Verification.BouncingBall"
+    with pytest.raises(SimulationError, match="cs route"):
+        simulate_fmu(compiled[model]["3.0"], SolverOptions(0.0, 1.0, 0.01, 1e-6), model=model,
+                     events=EventLog(count_step_limits=True))

@@ -300,6 +300,8 @@ def model_description(code: ModelCode, model: str, token: str, version: str, opt
                 + "</UnitDefinitions>\n") if units else ""
     categories = ("  <LogCategories>\n"
                   '    <Category name="logEvents" description="time of every state event"/>\n'
+                  '    <Category name="logStepLimits" description="Co-Simulation: how many of the solver\'s steps '
+                  'each state set (its weighted local error the largest), when the run ends"/>\n'
                   '    <Category name="logStatusWarning" description="warning-level assertions, once each"/>\n'
                   '    <Category name="logStatusError" description="errors: solver failures, assertions"/>\n'
                   "  </LogCategories>\n")

@@ -27,7 +27,8 @@ the Jacobian, the linear algebra and the outputs' evaluation from the runtime's
 clocks (``solver.*Seconds``), reading the outputs from a second run that records
 the states only, and CVODE's own work as the rest; with it, where the steps go:
 the share of them taken in the 50 ms after each event (the hand-overs) against
-the steps per second between (:func:`step_density`).  Then the throughput of
+the steps per second between (:func:`step_density`), and which states set them, the one with the largest
+weighted local error in each step (:func:`step_limits`).  Then the throughput of
 :mod:`harness.outputs.sweep` (cases per second on a
 local Dask cluster of 1 and of 2 workers, ``--sweep-cases`` cases of
 MecanumStraight varying the load) and its overhead per case against a bare
@@ -45,6 +46,7 @@ import functools
 import json
 import math
 import os
+import re
 import shutil
 import statistics
 import sys
@@ -406,6 +408,31 @@ def step_density(model: str, stop_time: float | None) -> dict:
             "steps_per_second_between": float(new_steps[~after].sum()) / quiet_time if quiet_time else math.nan}
 
 
+def step_limits(model: str, stop_time: float | None, library_file: Path | None = None) -> dict:
+    """Which states set one cs-route run's steps: for each step, the state whose estimated local error, weighted as
+    CVODE's error test weighs it, was the largest (the FMU's ``logStepLimits``), counted over the run and gathered
+    over the indices of arrays (``platform.wheel[*].w[*]``: every roller spin), largest share first."""
+    events = routes.EventLog(count_step_limits=True)
+    options = routes.Options(stop_time=stop_time, library_file=library_file)
+    result = routes.simulate(model, "cs", options, events=events)
+    groups: dict[str, int] = {}
+    for state, count in events.step_limits.items():
+        group = re.sub(r"\[[0-9,]+\]", "[*]", state)
+        groups[group] = groups.get(group, 0) + count
+    total = sum(groups.values())
+    return {"model": model, "steps": float(result.stats.get("steps", total)), "counted": total,
+            "states": dict(sorted(groups.items(), key=lambda kv: -kv[1])),
+            "each": dict(sorted(events.step_limits.items(), key=lambda kv: -kv[1]))}
+
+
+def print_step_limits(entry: dict, shown: int = 4) -> None:
+    total = entry["counted"] or 1
+    parts = [f"{state} {100 * count / total:.0f} %" for state, count in list(entry["states"].items())[:shown]]
+    each = [f"{state} {100 * count / total:.0f} %" for state, count in list(entry["each"].items())[:shown]]
+    print(f"  steps set by (the state with the largest weighted local error, {entry['counted']} steps): "
+          + ", ".join(parts) + "; the single states: " + ", ".join(each))
+
+
 def print_step_density(entry: dict) -> None:
     share = entry["steps_after_events"] / entry["steps"] if entry["steps"] else 0.0
     after = 1 - entry["seconds_between"] / entry["seconds"] if entry["seconds"] else 0.0
@@ -536,9 +563,11 @@ def main(argv: list[str] | None = None) -> int:
         report["profiles"] = []
         for model in profiled:
             stop = MANOEUVRE if "Zigzag" in model and not args.smoke else None
-            entry = profile(model, repeat, stop) | {"steps": step_density(model, stop)}
+            entry = profile(model, repeat, stop) | {"steps": step_density(model, stop),
+                                                    "step_limits": step_limits(model, stop)}
             print_profile(entry)
             print_step_density(entry["steps"])
+            print_step_limits(entry["step_limits"])
             report["profiles"].append(entry)
     path = args.out / ("bench-smoke.json" if args.smoke else "bench.json")
     path.write_text(json.dumps(report, indent=1))

@@ -199,5 +199,5 @@ def simulate(model: str | ModelSpec | Build, route: str = DEFAULT_ROUTE, options
     return get(route).simulate(build, options, events)
 
 
-__all__ = ["Build", "DEFAULT_ROUTE", "DESCRIPTIONS", "ModelSpec", "Options", "REGISTRY", "ROUTES", "Route", "get",
-           "prepare", "simulate"]
+__all__ = ["Build", "DEFAULT_ROUTE", "DESCRIPTIONS", "EventLog", "ModelSpec", "Options", "REGISTRY", "ROUTES", "Route",
+           "get", "prepare", "simulate"]

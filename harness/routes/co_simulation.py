@@ -43,6 +43,7 @@ class _Log:
         self.errors: list[str] = []
         self.warnings: list[str] = []
         self.terminated: str | None = None  # "terminate() at t = ...: message"
+        self.step_limits: dict[str, int] = {}
 
     def __call__(self, category: bytes | None, message: bytes | None, status: int) -> None:
         text = (message or b"").decode("utf-8", "replace").replace("%%", "%")
@@ -51,14 +52,17 @@ class _Log:
             self.events.append(float(text.rsplit("=", 1)[1]))
         elif cat == "logEvents" and text.startswith("terminate() at t = "):
             self.terminated = text
+        elif cat == "logStepLimits" and " steps set by " in text:
+            count, state = text.split(" steps set by ", 1)
+            self.step_limits[state] = int(count)
         elif cat == "logStatusWarning":
             self.warnings.append(warning_text(text))
         elif status >= 2:
             self.errors.append(text)
 
 
-def _slave(md, unzipdir: str, log: _Log):
-    """An instantiated Co-Simulation slave whose log goes to ``log``."""
+def _slave(md, unzipdir: str, log: _Log, categories: list[str]):
+    """An instantiated Co-Simulation slave whose log goes to ``log``, with the FMU's log ``categories`` on."""
     if md.fmiVersion.startswith("3"):
         from fmpy.fmi3 import FMU3Slave
 
@@ -69,7 +73,7 @@ def _slave(md, unzipdir: str, log: _Log):
             log(category, message, status)
 
         fmu.instantiate(logMessage=log3)
-        fmu.setDebugLogging(True, ["logEvents"])
+        fmu.setDebugLogging(True, categories)
         return fmu
     from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
@@ -83,7 +87,7 @@ def _slave(md, unzipdir: str, log: _Log):
     callbacks.logger = fmi2CallbackLoggerTYPE(log2)
     fmu._omniwheels_callbacks = callbacks  # keep the callback alive as long as the instance
     fmu.instantiate(callbacks=callbacks)
-    fmu.setDebugLogging(True, ["logEvents"])
+    fmu.setDebugLogging(True, categories)
     return fmu
 
 
@@ -112,7 +116,8 @@ def simulate_cs(
     unzipdir = tempfile.mkdtemp(prefix="omniwheels-cs-")
     try:
         extract(str(fmu), unzipdir)
-        slave = _slave(md, unzipdir, log)
+        counting = events is not None and events.count_step_limits
+        slave = _slave(md, unzipdir, log, ["logEvents"] + (["logStepLimits"] if counting else []))
         try:
             # the C loop knows no terminate(): a model that has one steps from Python
             terminates = bool((read_resource(fmu) or {}).get("terminate_messages"))
@@ -120,10 +125,12 @@ def simulate_cs(
                         events, use_driver=not terminates)
         finally:
             try:
-                slave.terminate()
+                slave.terminate()  # a run that ended before its stop time logs its step limits here
             except Exception:  # noqa: BLE001 - a failed instance may refuse to terminate
                 pass
             slave.freeInstance()
+            if events is not None:
+                events.step_limits.update(log.step_limits)
     finally:
         shutil.rmtree(unzipdir, ignore_errors=True)
 

@@ -55,9 +55,13 @@ class SolverOptions:
 
 @dataclass
 class EventLog:
-    """Times of the state events the solver located, in order."""
+    """Times of the state events the solver located, in order; on the cs route and with ``count_step_limits``,
+    also how many of the solver's steps each state set (``step_limits``, from the FMU's ``logStepLimits``: the
+    state whose estimated local error, weighted as the error test weighs it, was the largest in a step)."""
 
     times: list[float] = field(default_factory=list)
+    count_step_limits: bool = False
+    step_limits: dict[str, int] = field(default_factory=dict)
 
 
 def warning_text(message: str) -> str:
@@ -198,6 +202,9 @@ def simulate_fmu(
     side = read_resource(fmu) or {}
     if md.modelExchange is None:
         raise SimulationError(model or md.modelName, "fmu", f"{fmu} offers no Model Exchange interface")
+    if events is not None and events.count_step_limits:
+        raise SimulationError(model or md.modelName, "fmu", "the steps' limiting states are counted by the "
+                              "Co-Simulation FMU's own CVODE (logStepLimits): run it on the cs route")
     variables, outputs = checked_request(md, fmu, model or md.modelName, "fmu", start_values or {}, outputs,
                                          side.get("states", []))
     # Float64 outputs are read with one call per sample; Integer and Boolean ones (discrete variables) apart.

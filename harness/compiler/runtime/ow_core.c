@@ -90,6 +90,7 @@ static void defaults(ow_instance* inst) {
     memset(inst->warned, 0, (size_t)(M.n_assertions ? M.n_assertions : 1));
     memset(inst->stats, 0, sizeof inst->stats);
     memset(inst->seconds, 0, sizeof inst->seconds);
+    memset(inst->step_limits, 0, sizeof(long long) * (size_t)(M.n_states ? M.n_states : 1));
     inst->t = M.start_time;
     inst->start_time = M.start_time;
     inst->stop_time = M.stop_time;
@@ -125,6 +126,7 @@ ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, 
     inst->start_buf = zeros(nx + (size_t)M.n_discrete);
     inst->cache_x = zeros(nx);
     inst->jac_nz = zeros((size_t)jac_nnz());
+    inst->step_limits = calloc(nx ? nx : 1, sizeof(long long));
     ow_int a = 0, r = 0, i = 0, w = 0;
     work_size(ow_pre_work, &a, &r, &i, &w);
     work_size(ow_ode_work, &a, &r, &i, &w);
@@ -140,7 +142,7 @@ ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, 
     inst->w = zeros((size_t)w);
     if (!inst->name || !inst->v || !inst->set_by_user || !inst->warned || !inst->q || !inst->xdot || !inst->z || !inst->z_sides || !inst->start_buf ||
         !inst->d_new || !inst->x_new || !inst->cache_x || !inst->jac_nz || !inst->arg || !inst->res ||
-        !inst->iw || !inst->w) {
+        !inst->iw || !inst->w || !inst->step_limits) {
         ow_free(inst);
         return NULL;
     }
@@ -154,11 +156,14 @@ static void free_solver(ow_instance* inst) {
     if (inst->matrix) SUNMatDestroy((SUNMatrix)inst->matrix);
     if (inst->y) N_VDestroy((N_Vector)inst->y);
     if (inst->abstol) N_VDestroy((N_Vector)inst->abstol);
+    if (inst->local_errors) N_VDestroy((N_Vector)inst->local_errors);
+    if (inst->error_weights) N_VDestroy((N_Vector)inst->error_weights);
     if (inst->sunctx) {
         SUNContext ctx = (SUNContext)inst->sunctx;
         SUNContext_Free(&ctx);
     }
     inst->cvode = inst->linsol = inst->matrix = inst->y = inst->abstol = inst->sunctx = NULL;
+    inst->local_errors = inst->error_weights = NULL;
     free(inst->sparse_pattern);
     free(inst->jac_entry);
     inst->sparse_pattern = NULL;
@@ -186,6 +191,7 @@ void ow_free(ow_instance* inst) {
     free(inst->res);
     free(inst->iw);
     free(inst->w);
+    free(inst->step_limits);
     free(inst);
 }
 
@@ -641,9 +647,18 @@ static ow_status event_iteration(ow_instance* inst, int initial, int* states_cha
     return OW_OK;
 }
 
+/* logStepLimits: one message per state that set a step, "<count> steps set by <name>", when the run ends. */
+static void log_step_limits(ow_instance* inst) {
+    if (!inst->log_step_limits) return;
+    for (int i = 0; i < M.n_states; i++)
+        if (inst->step_limits[i])
+            ow_logf(inst, OW_OK, "logStepLimits", "%lld steps set by %s", inst->step_limits[i], M.state_names[i]);
+}
+
 ow_status ow_check_end(ow_instance* inst) {
     if (inst->end_checked || inst->mode == OW_FAILED || inst->mode == OW_INSTANTIATED) return OW_OK;
     inst->end_checked = 1;
+    log_step_limits(inst);
     inst->out_valid = 0;
     return check_assertions(inst, 1);
 }
@@ -990,6 +1005,51 @@ static ow_status restart_solver(ow_instance* inst) {
     return solver_flag(inst, flag, "CVodeReInit");
 }
 
+/* The state whose estimated local error, weighted as CVODE's error test weighs it (1/(rtol*|y| + atol)), was the
+ * largest in the step just taken: the state that set that step's size. */
+static void count_step_limit(ow_instance* inst) {
+    N_Vector errors = inst->local_errors, weights = inst->error_weights;
+    if (CVodeGetEstLocalErrors(inst->cvode, errors) < 0 || CVodeGetErrWeights(inst->cvode, weights) < 0) return;
+    const double* e = NV_DATA_S(errors);
+    const double* w = NV_DATA_S(weights);
+    int largest = 0;
+    double most = -1.0;
+    for (int i = 0; i < M.n_states; i++) {
+        double weighted = fabs(e[i] * w[i]);
+        if (weighted > most) {
+            most = weighted;
+            largest = i;
+        }
+    }
+    inst->step_limits[largest]++;
+}
+
+/* CVode towards target.  With logStepLimits, the same steps one at a time (CV_ONE_STEP), each counted against
+ * the state that set it, and the solution at target interpolated as CV_NORMAL does.  The one difference: the
+ * root search covers each step's whole interval at once, where CV_NORMAL splits the step that passes target,
+ * so that an event may be located within the root tolerance elsewhere. */
+static int integrate(ow_instance* inst, double target, realtype* t_reached) {
+    N_Vector y = inst->y;
+    if (!inst->log_step_limits || !M.n_states) return CVode(inst->cvode, target, y, t_reached, CV_NORMAL);
+    if (!inst->local_errors) inst->local_errors = N_VClone(y);
+    if (!inst->error_weights) inst->error_weights = N_VClone(y);
+    if (!inst->local_errors || !inst->error_weights) return CVode(inst->cvode, target, y, t_reached, CV_NORMAL);
+    realtype reached = inst->t;
+    CVodeGetCurrentTime(inst->cvode, &reached);
+    while (reached < target) {
+        long before = 0, after = 0;
+        CVodeGetNumSteps(inst->cvode, &before);
+        int flag = CVode(inst->cvode, target, y, t_reached, CV_ONE_STEP);
+        if (flag < 0) return flag;
+        CVodeGetNumSteps(inst->cvode, &after);
+        if (after > before) count_step_limit(inst);
+        if (flag == CV_ROOT_RETURN || flag == CV_TSTOP_RETURN) return flag;
+        CVodeGetCurrentTime(inst->cvode, &reached);
+    }
+    *t_reached = target;
+    return CVodeGetDky(inst->cvode, target, 0, y) < 0 ? CV_ILL_INPUT : CV_SUCCESS;
+}
+
 ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
     if (inst->mode != OW_STEP) {
         static const char* const modes[] = {"before initialisation", "in initialisation mode", "in event mode",
@@ -1038,7 +1098,7 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
             int f = CVodeSetStopTime(inst->cvode, target);
             if (f < 0) return solver_flag(inst, f, "CVodeSetStopTime");
         }
-        int flag = CVode(inst->cvode, target, (N_Vector)inst->y, &t_reached, CV_NORMAL);
+        int flag = integrate(inst, target, &t_reached);
         if (flag < 0) {
             inst->t = t_reached;
             return solver_flag(inst, flag, "CVode");

@@ -26,6 +26,7 @@ typedef struct ow_instance {
     ow_log_fn log;
     void* importer;            /* the API layer's callbacks and environment */
     int log_events;            /* the logEvents category is on */
+    int log_step_limits;       /* the logStepLimits category is on: CVODE steps one by one, each step counted */
     int log_all;
 
     double t;
@@ -74,6 +75,9 @@ typedef struct ow_instance {
     int sparse_nnz;
     int* jac_entry;            /* CasADi's Jacobian nonzero k -> entry of the CSC matrix */
     char solver_message[512];
+    long long* step_limits;    /* per state: the steps whose largest weighted local error was its (logStepLimits) */
+    void* local_errors;        /* logStepLimits: CVODE's estimated local errors and error weights of the last step */
+    void* error_weights;
 } ow_instance;
 
 ow_instance* ow_instantiate(const char* name, int co_simulation, ow_log_fn log, void* importer);

@@ -14,7 +14,8 @@ typedef struct {
 static void forward_log2(ow_instance* inst, ow_status status, const char* category, const char* message) {
     importer2* imp = inst->importer;
     if (!imp || !imp->callbacks.logger) return;
-    int wanted = status >= OW_WARNING || inst->log_all || (inst->log_events && strcmp(category, "logEvents") == 0);
+    int wanted = status >= OW_WARNING || inst->log_all || (inst->log_events && strcmp(category, "logEvents") == 0) ||
+                 (inst->log_step_limits && strcmp(category, "logStepLimits") == 0);
     if (!wanted) return;
     /* The logger takes a printf format, and loggers written in other languages
      * often do not format it: pass the text itself, with % doubled. */
@@ -43,6 +44,7 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t n,
     if (!c) return fmi2Error;
     INST->log_all = 0;
     INST->log_events = 0;
+    INST->log_step_limits = 0;
     if (!loggingOn) return fmi2OK;
     if (n == 0) {
         INST->log_all = 1;
@@ -50,6 +52,7 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t n,
     }
     for (size_t i = 0; i < n; i++)
         if (strcmp(categories[i], "logEvents") == 0) INST->log_events = 1;
+        else if (strcmp(categories[i], "logStepLimits") == 0) INST->log_step_limits = 1;
     return fmi2OK;
 }
 

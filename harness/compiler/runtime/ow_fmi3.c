@@ -15,7 +15,8 @@ typedef struct {
 static void forward_log3(ow_instance* inst, ow_status status, const char* category, const char* message) {
     importer3* imp = inst->importer;
     if (!imp || !imp->log) return;
-    int wanted = status >= OW_WARNING || inst->log_all || (inst->log_events && strcmp(category, "logEvents") == 0);
+    int wanted = status >= OW_WARNING || inst->log_all || (inst->log_events && strcmp(category, "logEvents") == 0) ||
+                 (inst->log_step_limits && strcmp(category, "logStepLimits") == 0);
     if (wanted) imp->log(imp->environment, (fmi3Status)status, category, message);
 }
 
@@ -38,10 +39,12 @@ fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean loggingOn, siz
     if (!instance) return fmi3Error;
     INST->log_all = 0;
     INST->log_events = 0;
+    INST->log_step_limits = 0;
     if (!loggingOn) return fmi3OK;
     if (n == 0) INST->log_all = INST->log_events = 1;
     for (size_t i = 0; i < n; i++)
         if (strcmp(categories[i], "logEvents") == 0) INST->log_events = 1;
+        else if (strcmp(categories[i], "logStepLimits") == 0) INST->log_step_limits = 1;
     return fmi3OK;
 }
 
