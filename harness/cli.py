@@ -351,7 +351,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--stats", action="store_true", help="print the solver's counters (fmu and cs routes)")
     s.add_argument("--step-limits", action="store_true",
                    help="cs route: print which states set the solver's steps (in each step the one with the largest "
-                        "weighted local error; the FMU then steps one step at a time, the same steps)")
+                        "weighted local error; the run takes the same steps)")
     s.add_argument("--start-time", type=float, default=None, help="default: the experiment annotation's")
     s.add_argument("--stop-time", type=float, default=None, help="default: the experiment annotation's")
     s.add_argument("--output-interval", type=float, default=None, help="default: the experiment's Interval")

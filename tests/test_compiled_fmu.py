@@ -363,6 +363,24 @@ def test_the_bench_gathers_the_step_limits_of_an_array_and_puts_the_fastest_firs
     assert entry["states"].get("slow", 0) <= 0.01 * entry["counted"]
 
 
+@pytest.mark.parametrize("version", VERSIONS)
+def test_counting_the_step_limits_leaves_a_run_with_events_as_it_is(version: str, compiled) -> None:
+    """The bouncing ball's six contacts: every restart after an event counts the step before it, and the run takes
+    the steps, the events and the values of a run without counting, bit for bit."""
+    model = "OmniWheels.Verification.BouncingBall"
+    options = SolverOptions(0.0, 2.5, 0.01, 1e-8)
+    counted, plain_events = EventLog(count_step_limits=True), EventLog()
+    result = simulate_cs(compiled[model][version], options, model=model, events=counted)
+    plain = simulate_cs(compiled[model][version], options, model=model, events=plain_events)
+    assert counted.times == plain_events.times and len(counted.times) == 6
+    for key in ("steps", "rhsEvaluations", "rootEvaluations", "jacobianEvaluations", "events"):
+        assert result.stats[key] == plain.stats[key], key
+    for name in plain.names:
+        np.testing.assert_array_equal(result[name], plain[name], err_msg=name)
+    assert sum(counted.step_limits.values()) == result.stats["steps"]
+    assert set(counted.step_limits) <= {"h", "v"}
+
+
 def test_step_limits_are_counted_on_the_cs_route_only(compiled) -> None:
     """The fmu route's CVODE is fmpy's, which does not count them: asking there is an error, not an empty count."""
     model = "OmniWheels.Verification.BouncingBall"

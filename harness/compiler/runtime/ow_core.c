@@ -647,9 +647,57 @@ static ow_status event_iteration(ow_instance* inst, int initial, int* states_cha
     return OW_OK;
 }
 
+/* logStepLimits.  CVODE calls its error-weight function after each successful step, before it tries the next
+ * (and once at its start); the weights it passes are still those the step just taken was tested with, and
+ * CVodeGetEstLocalErrors gives that step's local errors.  So counting_weights first counts that step against the
+ * state whose weighted local error was the largest, the state that set its size, and then sets the weights as
+ * CVodeSVtolerances would, 1/(rtol*|y| + atol): CVODE takes the same steps as without the count. */
+static void count_last_step(ow_instance* inst, const double* weights) {
+    long steps = 0;
+    if (CVodeGetNumSteps(inst->cvode, &steps) < 0 || steps <= inst->counted_steps) return;
+    inst->counted_steps = steps;
+    N_Vector errors = inst->local_errors;
+    if (CVodeGetEstLocalErrors(inst->cvode, errors) < 0) return;
+    const double* e = NV_DATA_S(errors);
+    int largest = 0;
+    double most = -1.0;
+    for (int i = 0; i < M.n_states; i++) {
+        double weighted = fabs(e[i] * weights[i]);
+        if (weighted > most) {
+            most = weighted;
+            largest = i;
+        }
+    }
+    inst->step_limits[largest]++;
+}
+
+static int counting_weights(N_Vector y, N_Vector weights, void* data) {
+    ow_instance* inst = data;
+    double* w = NV_DATA_S(weights);
+    count_last_step(inst, w);
+    const double* x = NV_DATA_S(y);
+    N_Vector abstol = inst->abstol;
+    const double* atol = NV_DATA_S(abstol);
+    for (int i = 0; i < M.n_states; i++) {
+        double scale = inst->tolerance * fabs(x[i]) + atol[i];
+        if (!(scale > 0)) return -1;
+        w[i] = 1.0 / scale;
+    }
+    return 0;
+}
+
+/* The last step, before CVODE forgets it (a restart after an event, the end of the run). */
+static void count_pending_step(ow_instance* inst) {
+    if (!inst->log_step_limits || !inst->cvode || !inst->error_weights) return;
+    if (CVodeGetErrWeights(inst->cvode, inst->error_weights) < 0) return;
+    N_Vector weights = inst->error_weights;
+    count_last_step(inst, NV_DATA_S(weights));
+}
+
 /* logStepLimits: one message per state that set a step, "<count> steps set by <name>", when the run ends. */
 static void log_step_limits(ow_instance* inst) {
     if (!inst->log_step_limits) return;
+    count_pending_step(inst);
     for (int i = 0; i < M.n_states; i++)
         if (inst->step_limits[i])
             ow_logf(inst, OW_OK, "logStepLimits", "%lld steps set by %s", inst->step_limits[i], M.state_names[i]);
@@ -969,7 +1017,14 @@ static ow_status start_solver(ow_instance* inst) {
     int flag = CVodeSetErrHandlerFn(inst->cvode, solver_error, inst);
     if (flag >= 0) flag = CVodeInit(inst->cvode, rhs, inst->t, (N_Vector)inst->y);
     if (flag >= 0) flag = CVodeSetUserData(inst->cvode, inst);
-    if (flag >= 0) flag = CVodeSVtolerances(inst->cvode, inst->tolerance, (N_Vector)inst->abstol);
+    if (flag >= 0 && inst->log_step_limits && M.n_states) {
+        inst->local_errors = N_VClone((N_Vector)inst->y);
+        inst->error_weights = N_VClone((N_Vector)inst->y);
+        flag = inst->local_errors && inst->error_weights ? CVodeWFtolerances(inst->cvode, counting_weights) : -1;
+    } else if (flag >= 0) {
+        flag = CVodeSVtolerances(inst->cvode, inst->tolerance, (N_Vector)inst->abstol);
+    }
+    inst->counted_steps = 0;
     if (flag >= 0 && M.n_event_indicators) flag = CVodeRootInit(inst->cvode, M.n_event_indicators, roots);
     if (flag >= 0) {
         ow_sparse_plan* plan = sparse_plan(inst);
@@ -999,55 +1054,12 @@ static ow_status start_solver(ow_instance* inst) {
 static ow_status restart_solver(ow_instance* inst) {
     bank_counters(inst);
     inst->stats[OW_STAT_RESTARTS]++;
+    count_pending_step(inst);
+    inst->counted_steps = 0;
     load_y(inst);
     int flag = CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y);
     if (flag >= 0 && inst->stop_time_defined) flag = CVodeSetStopTime(inst->cvode, inst->stop_time);
     return solver_flag(inst, flag, "CVodeReInit");
-}
-
-/* The state whose estimated local error, weighted as CVODE's error test weighs it (1/(rtol*|y| + atol)), was the
- * largest in the step just taken: the state that set that step's size. */
-static void count_step_limit(ow_instance* inst) {
-    N_Vector errors = inst->local_errors, weights = inst->error_weights;
-    if (CVodeGetEstLocalErrors(inst->cvode, errors) < 0 || CVodeGetErrWeights(inst->cvode, weights) < 0) return;
-    const double* e = NV_DATA_S(errors);
-    const double* w = NV_DATA_S(weights);
-    int largest = 0;
-    double most = -1.0;
-    for (int i = 0; i < M.n_states; i++) {
-        double weighted = fabs(e[i] * w[i]);
-        if (weighted > most) {
-            most = weighted;
-            largest = i;
-        }
-    }
-    inst->step_limits[largest]++;
-}
-
-/* CVode towards target.  With logStepLimits, the same steps one at a time (CV_ONE_STEP), each counted against
- * the state that set it, and the solution at target interpolated as CV_NORMAL does.  The one difference: the
- * root search covers each step's whole interval at once, where CV_NORMAL splits the step that passes target,
- * so that an event may be located within the root tolerance elsewhere. */
-static int integrate(ow_instance* inst, double target, realtype* t_reached) {
-    N_Vector y = inst->y;
-    if (!inst->log_step_limits || !M.n_states) return CVode(inst->cvode, target, y, t_reached, CV_NORMAL);
-    if (!inst->local_errors) inst->local_errors = N_VClone(y);
-    if (!inst->error_weights) inst->error_weights = N_VClone(y);
-    if (!inst->local_errors || !inst->error_weights) return CVode(inst->cvode, target, y, t_reached, CV_NORMAL);
-    realtype reached = inst->t;
-    CVodeGetCurrentTime(inst->cvode, &reached);
-    while (reached < target) {
-        long before = 0, after = 0;
-        CVodeGetNumSteps(inst->cvode, &before);
-        int flag = CVode(inst->cvode, target, y, t_reached, CV_ONE_STEP);
-        if (flag < 0) return flag;
-        CVodeGetNumSteps(inst->cvode, &after);
-        if (after > before) count_step_limit(inst);
-        if (flag == CV_ROOT_RETURN || flag == CV_TSTOP_RETURN) return flag;
-        CVodeGetCurrentTime(inst->cvode, &reached);
-    }
-    *t_reached = target;
-    return CVodeGetDky(inst->cvode, target, 0, y) < 0 ? CV_ILL_INPUT : CV_SUCCESS;
 }
 
 ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
@@ -1098,7 +1110,7 @@ ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
             int f = CVodeSetStopTime(inst->cvode, target);
             if (f < 0) return solver_flag(inst, f, "CVodeSetStopTime");
         }
-        int flag = integrate(inst, target, &t_reached);
+        int flag = CVode(inst->cvode, target, (N_Vector)inst->y, &t_reached, CV_NORMAL);
         if (flag < 0) {
             inst->t = t_reached;
             return solver_flag(inst, flag, "CVode");
@@ -1174,6 +1186,8 @@ static void header_of_model(ow_state_header* h) {
 
 /* Restart CVODE at the current point, trying the step h first (0: CVODE's own estimate). */
 static ow_status restart_with_step(ow_instance* inst, double h) {
+    count_pending_step(inst);
+    inst->counted_steps = 0;
     load_y(inst);
     int flag = CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y);
     if (flag >= 0 && inst->stop_time_defined) flag = CVodeSetStopTime(inst->cvode, inst->stop_time);

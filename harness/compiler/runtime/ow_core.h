@@ -26,7 +26,7 @@ typedef struct ow_instance {
     ow_log_fn log;
     void* importer;            /* the API layer's callbacks and environment */
     int log_events;            /* the logEvents category is on */
-    int log_step_limits;       /* the logStepLimits category is on: CVODE steps one by one, each step counted */
+    int log_step_limits;       /* the logStepLimits category is on when CVODE starts: each of its steps counted */
     int log_all;
 
     double t;
@@ -76,6 +76,7 @@ typedef struct ow_instance {
     int* jac_entry;            /* CasADi's Jacobian nonzero k -> entry of the CSC matrix */
     char solver_message[512];
     long long* step_limits;    /* per state: the steps whose largest weighted local error was its (logStepLimits) */
+    long counted_steps;        /* CVODE's steps since its last (re)start that step_limits holds */
     void* local_errors;        /* logStepLimits: CVODE's estimated local errors and error weights of the last step */
     void* error_weights;
 } ow_instance;
