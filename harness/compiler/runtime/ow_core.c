@@ -1051,15 +1051,20 @@ static ow_status start_solver(ow_instance* inst) {
     return solver_flag(inst, flag, "its set-up");
 }
 
-static ow_status restart_solver(ow_instance* inst) {
-    bank_counters(inst);
-    inst->stats[OW_STAT_RESTARTS]++;
+/* CVODE started afresh at the current point and states (its last step counted first: it forgets it). */
+static int reinit_solver(ow_instance* inst) {
     count_pending_step(inst);
     inst->counted_steps = 0;
     load_y(inst);
     int flag = CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y);
     if (flag >= 0 && inst->stop_time_defined) flag = CVodeSetStopTime(inst->cvode, inst->stop_time);
-    return solver_flag(inst, flag, "CVodeReInit");
+    return flag;
+}
+
+static ow_status restart_solver(ow_instance* inst) {
+    bank_counters(inst);
+    inst->stats[OW_STAT_RESTARTS]++;
+    return solver_flag(inst, reinit_solver(inst), "CVodeReInit");
 }
 
 ow_status ow_do_step(ow_instance* inst, double t_current, double h) {
@@ -1186,11 +1191,7 @@ static void header_of_model(ow_state_header* h) {
 
 /* Restart CVODE at the current point, trying the step h first (0: CVODE's own estimate). */
 static ow_status restart_with_step(ow_instance* inst, double h) {
-    count_pending_step(inst);
-    inst->counted_steps = 0;
-    load_y(inst);
-    int flag = CVodeReInit(inst->cvode, inst->t, (N_Vector)inst->y);
-    if (flag >= 0 && inst->stop_time_defined) flag = CVodeSetStopTime(inst->cvode, inst->stop_time);
+    int flag = reinit_solver(inst);
     if (flag >= 0) flag = CVodeSetInitStep(inst->cvode, h);
     inst->cache_valid = 0;
     return solver_flag(inst, flag, "CVodeReInit");
